@@ -103,6 +103,7 @@ inline bool angleWithin(double x, double lo, double width, double slack) {
 struct CircleArc {
   double d = 0.0;
   double width = 0.0;
+  double cos_width = 1.0;  ///< cos(width), kept with it
   Point2 u_lo{1.0, 0.0};
   Point2 u_hi{1.0, 0.0};
 
@@ -110,6 +111,7 @@ struct CircleArc {
     CircleArc a;
     a.d = d;
     a.width = width;
+    a.cos_width = std::cos(width);
     a.u_lo = Point2(std::cos(psi_lo), std::sin(psi_lo));
     a.u_hi = Point2(std::cos(psi_lo + width), std::sin(psi_lo + width));
     return a;
@@ -125,7 +127,7 @@ struct CircleArc {
     const double c_hi = w.x() * u_hi.y() - w.y() * u_hi.x();  // sin of the angle from w to u_hi
     if (width <= kPi) {
       // Both turns are within [0, width] <= pi: both sines are >= 0 and the dot products agree.
-      if (c_lo >= -kSlack && c_hi >= -kSlack && u_lo.dot(w) >= std::cos(width) - kSlack) return true;
+      if (c_lo >= -kSlack && c_hi >= -kSlack && u_lo.dot(w) >= cos_width - kSlack) return true;
       return false;
     }
     const double ang = wrapTwoPi(std::atan2(c_lo, u_lo.dot(w)) + kSlack);

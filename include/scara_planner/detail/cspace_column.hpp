@@ -77,6 +77,7 @@ struct CircleGeometry {
   static constexpr int kMaxCritical = 48;
   double d = 0.0;      ///< distance of the centre from the base
   double phi = 0.0;    ///< direction of the centre
+  double cos_phi = 1.0, sin_phi = 0.0;  ///< of phi, for the per-column arithmetic
   double rho1 = 0.0;   ///< centre-to-upper-arm distance below which it collides
   double rho2 = 0.0;   ///< centre-to-forearm distance below which it collides
   Arc upper;           ///< q1 where the upper arm collides
@@ -113,6 +114,8 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
   const double l2 = robot.link_length[1];
   g.d = std::hypot(c.x, c.y);
   g.phi = std::atan2(c.y, c.x);
+  g.cos_phi = std::cos(g.phi);
+  g.sin_phi = std::sin(g.phi);
   g.rho1 = c.radius + robot.link_radius[0] + clearance + inflation;
   g.rho2 = c.radius + robot.link_radius[1] + clearance + inflation;
   g.upper = sweptSegmentArc(g.d, g.phi, l1, g.rho1);
@@ -173,8 +176,8 @@ inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q
   out->sin_q1 = std::sin(q1);
   out->all = false;
   out->spans.n = 0;
-  const double vx = g.d * std::cos(g.phi) - l1 * out->cos_q1;
-  const double vy = g.d * std::sin(g.phi) - l1 * out->sin_q1;
+  const double vx = g.d * g.cos_phi - l1 * out->cos_q1;
+  const double vy = g.d * g.sin_phi - l1 * out->sin_q1;
   const Arc arc = sweptSegmentArc(std::hypot(vx, vy), std::atan2(vy, vx), robot.link_length[1], g.rho2);
   if (arc.empty()) return;
   if (arc.full()) {
@@ -261,15 +264,25 @@ class ColumnRasterizer {
 
     // Seen from the arm's own frame the centre sweeps the arc psi in [phi - b, phi - a]; its end
     // directions follow from the edges' cos/sin without more trigonometry.
-    const double cp = std::cos(g_.phi), spn = std::sin(g_.phi);
+    const double cp = g_.cos_phi, spn = g_.sin_phi;
     CircleArc arc;
     arc.d = g_.d;
     arc.width = b - a;
+    arc.cos_width = std::cos(arc.width);
     arc.u_lo = Point2(cp * right.cos_q1 + spn * right.sin_q1, spn * right.cos_q1 - cp * right.sin_q1);
     arc.u_hi = Point2(cp * left.cos_q1 + spn * left.sin_q1, spn * left.cos_q1 - cp * left.sin_q1);
     const double l1 = robot_.link_length[0];
     const double l2 = robot_.link_length[1];
     const Point2 elbow0(l1, 0.0);
+    // The arc's midpoint, and a bound on how far the rest of the arc is from it (the chord to
+    // an end, 2 d sin(width / 4) <= d width / 2): a gap whose forearm passes nearer than rho2 to
+    // the midpoint is hit, one farther than rho2 + that bound is free; only the gaps in
+    // between need the exact arc-to-segment distance.
+    const Point2 u_sum = arc.u_lo + arc.u_hi;
+    const double u_len = u_sum.norm();
+    const bool bounded = arc.width < kPi && u_len > 0.0;
+    const Point2 arc_mid = bounded ? Point2(g_.d / u_len * u_sum) : Point2::Zero();
+    const double spread = 0.5 * g_.d * arc.width;
     double open_lo = 0.0;
     bool open = false;
     for (int i = 0; i + 1 < nb; ++i) {
@@ -279,7 +292,12 @@ class ColumnRasterizer {
       bool hit = left.spans.covers(mid) || right.spans.covers(mid);
       if (!hit) {
         const Point2 tip0 = elbow0 + l2 * Point2(std::cos(mid), std::sin(mid));
-        hit = arcSegmentDistance(arc, elbow0, tip0) < g_.rho2;
+        const double dm = bounded ? pointSegmentDistance(arc_mid, elbow0, tip0) : 0.0;
+        if (bounded && dm < g_.rho2) {
+          hit = true;
+        } else if (!bounded || dm - spread < g_.rho2) {
+          hit = arcSegmentDistance(arc, elbow0, tip0) < g_.rho2;
+        }
       }
       if (hit && !open) { open = true; open_lo = lo; }
       if (!hit && open) { open = false; out->add(open_lo, lo); }
