@@ -86,9 +86,18 @@ class OpenList;
 constexpr std::size_t guardedWords(std::size_t cols, std::size_t rows) {
   return (64 + (cols + 2) * (rows + 2) + 63) / 64 + 2;
 }
-/// Both copies (column- and row-major) for any grid of at most max_cells cells.
+/// One bit per 64 x 64 block of the row-major copy (filled or not).
+constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
+  return (((cols + 63) / 64) * ((rows + 63) / 64) + 63) / 64;
+}
+/// Everything GuardedBits needs: both copies (column- and row-major) and the block bits.
+constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
+  return 2 * guardedWords(cols, rows) + filledBlockWords(cols, rows);
+}
+/// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
+/// (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1 bits.
 constexpr std::size_t guardedCapacity(std::size_t max_cells) {
-  return max_cells == 0 ? 0 : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2);
+  return max_cells == 0 ? 0 : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) + (max_cells / 4096 + max_cells / 32 + 64) / 64 + 1;
 }
 }  // namespace detail
 
@@ -119,7 +128,7 @@ class SearchWorkspace {
   }
   /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(2 * detail::guardedWords(cols, rows)) ||
+    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(detail::guardedBitsWords(cols, rows)) ||
         !touched_.reserve(cols * rows))
       return Status::kCapacityExceeded;
     return Status::kOk;

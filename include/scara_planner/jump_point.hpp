@@ -52,8 +52,31 @@ struct BorderedBits {
 };
 
 /// Transposes a 64 x 64 bit matrix in place: afterwards bit c of a[r] is what bit r of a[c]
-/// was (the recursive block swap, six rounds of 32 word pairs).
+/// was. Six rounds of the recursive block swap (round j exchanges the off-diagonal j x j
+/// blocks); with GCC or Clang the five rounds j >= 2 run on pairs of words in 128-bit vectors
+/// (SSE2 on x86-64, NEON on AArch64; other targets get the same code lowered to scalars).
 inline void transpose64(std::uint64_t a[64]) {
+#if defined(__GNUC__)
+  typedef std::uint64_t Pair __attribute__((vector_size(16), aligned(8), may_alias));
+  Pair* v = reinterpret_cast<Pair*>(a);
+  std::uint64_t m = 0x00000000FFFFFFFFull;
+  for (int j = 32; j >= 2; j >>= 1, m ^= m << j) {
+    const Pair mm = {m, m};
+    const int h = j / 2;  // the block size in pairs
+    for (int base = 0; base < 32; base += 2 * h) {
+      for (int k = base; k < base + h; ++k) {
+        const Pair t = ((v[k] >> j) ^ v[k + h]) & mm;
+        v[k] ^= t << j;
+        v[k + h] ^= t;
+      }
+    }
+  }
+  for (int k = 0; k < 64; k += 2) {  // j = 1: the two words of each pair
+    const std::uint64_t t = ((a[k] >> 1) ^ a[k + 1]) & 0x5555555555555555ull;
+    a[k] ^= t << 1;
+    a[k + 1] ^= t;
+  }
+#else
   std::uint64_t m = 0x00000000FFFFFFFFull;
   for (int j = 32; j != 0; j >>= 1, m ^= m << j) {
     for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
@@ -62,47 +85,107 @@ inline void transpose64(std::uint64_t a[64]) {
       a[k | j] ^= t;
     }
   }
+#endif
+}
+
+/// Bits [from, from + 63] of a bit array of `words` words (bits past its end read as 0).
+inline std::uint64_t loadBits(const std::uint64_t* src, std::int64_t words, std::int64_t from) {
+  const std::int64_t w = from >> 6;
+  const int s = static_cast<int>(from & 63);
+  std::uint64_t v = src[w] >> s;
+  if (s != 0 && w + 1 < words) v |= src[w + 1] << (64 - s);
+  return v;
+}
+
+inline std::uint64_t lowBits(int n) { return n >= 64 ? ~0ull : (1ull << n) - 1; }
+
+/// Copies `len` bits of `src` (`src_words` words) from bit `from` to bit `to` of `dst`,
+/// leaving every other bit of dst as it was: masked writes at both ends, whole words between.
+inline void copyBits(std::uint64_t* dst, std::int64_t to, const std::uint64_t* src, std::int64_t src_words,
+                     std::int64_t from, std::int64_t len) {
+  std::int64_t k = to >> 6;
+  const int s = static_cast<int>(to & 63);
+  if (s != 0 && len > 0) {
+    const int n = len < 64 - s ? static_cast<int>(len) : 64 - s;
+    const std::uint64_t m = lowBits(n) << s;
+    dst[k] = (dst[k] & ~m) | ((loadBits(src, src_words, from) << s) & m);
+    ++k;
+    from += n;
+    len -= n;
+  }
+  // Whole words: the source offset within a word stays the same along the way.
+  std::int64_t w = from >> 6;
+  const int sh = static_cast<int>(from & 63);
+  if (sh == 0) {
+    for (; len >= 64; len -= 64, from += 64) dst[k++] = src[w++];
+  } else {
+    for (; len >= 64 && w + 1 < src_words; len -= 64, from += 64, ++w) dst[k++] = (src[w] >> sh) | (src[w + 1] << (64 - sh));
+    for (; len >= 64; len -= 64, from += 64) dst[k++] = loadBits(src, src_words, from);
+  }
+  if (len > 0) {
+    const std::uint64_t m = lowBits(static_cast<int>(len));
+    dst[k] = (dst[k] & ~m) | (loadBits(src, src_words, from) & m);
+  }
+}
+
+/// Sets bits [from, from + len) of dst.
+inline void setBits(std::uint64_t* dst, std::int64_t from, std::int64_t len) {
+  for (; len > 0 && (from & 63) != 0; ++from, --len) dst[from >> 6] |= 1ull << (from & 63);
+  for (; len >= 64; len -= 64, from += 64) dst[from >> 6] = ~0ull;
+  if (len > 0) dst[from >> 6] |= lowBits(static_cast<int>(len));
 }
 
 /// The two bordered copies of the C-space that the search scans: column-major (runs along q2
-/// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits.
+/// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits,
+/// in guardedBitsWords(cols, rows) words (the copies, then one bit per 64 x 64 block).
+/// build() fills the column-major copy and the borders of both; the row-major copy is filled
+/// block by block (64 x 64 cells, by bit-matrix transposition) when a scan first needs one,
+/// so a search pays only for the part of the grid its runs along q1 cross.
 class GuardedBits {
  public:
-  GuardedBits(std::uint64_t* words, int cols, int rows) : cols_(cols), rows_(rows) {
+  /// Over `words` (guardedBitsWords(cols, rows) of them) for the C-space `src` (bit
+  /// col * rows + row set = blocked), which must stay unchanged while the copies are used:
+  /// a GuardedBits over words that build() filled from the same src may take them up again.
+  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src)
+      : src_(src), src_words_((static_cast<std::int64_t>(cols) * rows + 63) / 64), cols_(cols), rows_(rows),
+        block_cols_((cols + 63) / 64) {
     const std::size_t per = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     by_col_.w = words;
     by_col_.stride = static_cast<std::int64_t>(rows) + 2;
     by_row_.w = words + per;
     by_row_.stride = static_cast<std::int64_t>(cols) + 2;
-    words_ = 2 * per;
+    filled_ = words + 2 * per;
+    per_ = per;
   }
 
-  /// Copies the C-space (bit col * rows + row set = blocked); all border bits are blocked.
-  /// The row-major copy is built 64 x 64 cells at a time by bit-matrix transposition.
-  void build(const std::uint64_t* src) {
-    std::memset(by_col_.w, 0xFF, words_ * sizeof(std::uint64_t));
-    const std::int64_t n2 = rows_;
-    const std::int64_t src_words = (static_cast<std::int64_t>(cols_) * n2 + 63) / 64;
-    for (int col = 0; col < cols_; ++col) {
-      const std::int64_t from = static_cast<std::int64_t>(col) * n2, to = by_col_.at(col, 0);
-      for (std::int64_t r = 0; r < n2; r += 64) {
-        const int len = n2 - r < 64 ? static_cast<int>(n2 - r) : 64;
-        by_col_.store(to + r, loadFrom(src, src_words, from + r), len);
-      }
-    }
-    std::uint64_t block[64];
-    for (int r0 = 0; r0 < rows_; r0 += 64) {
-      const int nr = rows_ - r0 < 64 ? rows_ - r0 : 64;
-      const std::uint64_t row_mask = nr == 64 ? ~0ull : (1ull << nr) - 1;
-      for (int c0 = 0; c0 < cols_; c0 += 64) {
-        const int nc = cols_ - c0 < 64 ? cols_ - c0 : 64;
-        for (int c = 0; c < 64; ++c)
-          block[c] = c < nc ? loadFrom(src, src_words, static_cast<std::int64_t>(c0 + c) * n2 + r0) & row_mask : 0;
-        transpose64(block);
-        for (int r = 0; r < nr; ++r) by_row_.store(by_row_.at(r0 + r, c0), block[r], nc);
+  /// Copies the C-space column-major, sets every border bit, and marks every row-major block
+  /// unfilled.
+  void build() {
+    const std::int64_t n1 = cols_, n2 = rows_;
+    border(&by_col_, n1, n2);
+    for (std::int64_t col = 0; col < n1; ++col)
+      copyBits(by_col_.w, by_col_.at(static_cast<int>(col), 0), src_, src_words_, col * n2, n2);
+    border(&by_row_, n2, n1);
+    std::memset(filled_, 0, filledBlockWords(static_cast<std::size_t>(cols_), static_cast<std::size_t>(rows_)) * sizeof(std::uint64_t));
+  }
+
+  /// Fills the row-major blocks holding rows [row_lo, row_hi] x columns [col_lo, col_hi]
+  /// (clamped to the grid; the border needs none).
+  void ensureRows(int row_lo, int row_hi, int col_lo, int col_hi) {
+    row_lo = row_lo < 0 ? 0 : row_lo;
+    row_hi = row_hi >= rows_ ? rows_ - 1 : row_hi;
+    col_lo = col_lo < 0 ? 0 : col_lo;
+    col_hi = col_hi >= cols_ ? cols_ - 1 : col_hi;
+    for (int band = row_lo >> 6; band <= (row_hi >> 6); ++band) {
+      for (int bc = col_lo >> 6; bc <= (col_hi >> 6); ++bc) {
+        const std::int64_t id = static_cast<std::int64_t>(band) * block_cols_ + bc;
+        if (!((filled_[id >> 6] >> (id & 63)) & 1u)) fillBlock(band, bc, id);
       }
     }
   }
+  /// Fills every row-major block.
+  void ensureAllRows() { ensureRows(0, rows_ - 1, 0, cols_ - 1); }
+
   const BorderedBits& byCol() const { return by_col_; }
   const BorderedBits& byRow() const { return by_row_; }
   std::int64_t at(int col, int row) const { return by_col_.at(col, row); }
@@ -111,49 +194,78 @@ class GuardedBits {
   bool bit(std::int64_t i) const { return by_col_.bit(i); }
 
  private:
-  static std::uint64_t loadFrom(const std::uint64_t* src, std::int64_t words, std::int64_t i) {
-    const std::int64_t w = i >> 6;
-    const int s = static_cast<int>(i & 63);
-    std::uint64_t v = src[w] >> s;
-    if (s != 0 && w + 1 < words) v |= src[w + 1] << (64 - s);
-    return v;
+  void fillBlock(int band, int bc, std::int64_t id) {
+    const std::int64_t n2 = rows_;
+    const int r0 = 64 * band, c0 = 64 * bc;
+    const int nr = rows_ - r0 < 64 ? rows_ - r0 : 64;
+    const int nc = cols_ - c0 < 64 ? cols_ - c0 : 64;
+    const std::uint64_t row_mask = lowBits(nr);
+    std::uint64_t block[64];
+    for (int c = 0; c < 64; ++c)
+      block[c] = c < nc ? loadBits(src_, src_words_, static_cast<std::int64_t>(c0 + c) * n2 + r0) & row_mask : 0;
+    transpose64(block);
+    for (int r = 0; r < nr; ++r) by_row_.store(by_row_.at(r0 + r, c0), block[r], nc);
+    filled_[id >> 6] |= 1ull << (id & 63);
+  }
+
+  /// The parts of a copy that no cell fills: the margins, the border lines before the first
+  /// and after the last line, and each line's border bits (minor -1 and minor `minor`).
+  void border(BorderedBits* b, std::int64_t major, std::int64_t minor) const {
+    const std::int64_t first = b->at(-1, -1), last = b->at(static_cast<int>(major), static_cast<int>(minor));
+    for (std::int64_t k = 0; k <= (first >> 6); ++k) b->w[k] = ~0ull;
+    setBits(b->w, first, b->stride + 1);
+    for (std::int64_t m = 0; m < major; ++m) setBits(b->w, b->at(static_cast<int>(m), static_cast<int>(minor)), 2);
+    const std::int64_t tail = b->at(static_cast<int>(major), -1);
+    setBits(b->w, tail - 1, last - tail + 2);
+    for (std::int64_t k = (last >> 6) + 1; k < static_cast<std::int64_t>(per_); ++k) b->w[k] = ~0ull;
   }
 
   BorderedBits by_col_, by_row_;
-  std::size_t words_ = 0;
+  std::uint64_t* filled_ = nullptr;  // one bit per row-major block: filled
+  const std::uint64_t* src_;
+  std::int64_t src_words_;
+  std::size_t per_ = 0;  // words of one copy
   int cols_, rows_;
+  int block_cols_;
 };
 
 /// A cell's bit index in both copies.
 struct GuardedPos {
   std::int64_t col_major, row_major;
+  int col, row;
 };
 
 /// The jumps from one cell in one direction. Each returns the number of steps k >= 1 to the
 /// next jump point, or 0 when the run ends at a blocked cell (or the border) without one.
-/// `scanned` accumulates the cells looked at.
+/// `scanned` accumulates the cells looked at. Runs along q1 fill the row-major blocks they
+/// are about to read.
 class Jumper {
  public:
-  Jumper(const GuardedBits& b, GuardedPos goal) : b_(b), goal_(goal) {}
+  Jumper(GuardedBits* b, GuardedPos goal) : b_(b), goal_(goal) {}
 
   std::uint32_t jump(GuardedPos p, int d, std::size_t* scanned) const {
     switch (d) {
-      case 0: return forward(b_.byRow(), p.row_major, goal_.row_major, scanned);
-      case 1: return backward(b_.byRow(), p.row_major, goal_.row_major, scanned);
-      case 2: return forward(b_.byCol(), p.col_major, goal_.col_major, scanned);
-      case 3: return backward(b_.byCol(), p.col_major, goal_.col_major, scanned);
+      case 0: return forward<true>(b_->byRow(), p.row_major, goal_.row_major, scanned, p.row, p.col);
+      case 1: return backward<true>(b_->byRow(), p.row_major, goal_.row_major, scanned, p.row, p.col);
+      case 2: return forward<false>(b_->byCol(), p.col_major, goal_.col_major, scanned, p.col, p.row);
+      case 3: return backward<false>(b_->byCol(), p.col_major, goal_.col_major, scanned, p.col, p.row);
       default: return diagonal(p, kDirCol[d], kDirRow[d], scanned);
     }
   }
 
  private:
-  /// A straight run towards higher indices of a copy, 64 cells per step. A cell is a jump
-  /// point when it is the goal or has a forced neighbour: a blocked cell beside it (in the
-  /// adjacent line) whose next cell along the run is free.
-  static std::uint32_t forward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned) {
+  /// A straight run towards higher indices of a copy, 64 cells per step, from bit i (cell
+  /// (line, minor) of that copy). A cell is a jump point when it is the goal or has a forced
+  /// neighbour: a blocked cell beside it (in the adjacent line) whose next cell along the run
+  /// is free. kRows: the row-major copy, whose blocks are filled on the way.
+  template <bool kRows>
+  std::uint32_t forward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned, int line,
+                        int minor) const {
     const std::int64_t s = b.stride;
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
-    for (std::uint32_t k0 = 1;; j += 64, k0 += 64) {
+    int m = minor + 1;       // its minor coordinate
+    for (std::uint32_t k0 = 1;; j += 64, k0 += 64, m += 64) {
+      if (kRows) b_->ensureRows(line - 1, line + 1, m, m + 64);
       const std::uint64_t c = b.load(j);
       const std::uint64_t l = b.load(j - s), l1 = b.load(j - s + 1);
       const std::uint64_t r = b.load(j + s), r1 = b.load(j + s + 1);
@@ -168,10 +280,14 @@ class Jumper {
     }
   }
   /// The mirror image of forward() (bit 63 of each window is the nearest cell).
-  static std::uint32_t backward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned) {
+  template <bool kRows>
+  std::uint32_t backward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned, int line,
+                         int minor) const {
     const std::int64_t s = b.stride;
     std::int64_t j = i - 1;
-    for (std::uint32_t k0 = 1;; j -= 64, k0 += 64) {
+    int m = minor - 1;
+    for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
+      if (kRows) b_->ensureRows(line - 1, line + 1, m - 64, m);
       const std::int64_t lo = j - 63;
       const std::uint64_t c = b.load(lo);
       const std::uint64_t l = b.load(lo - s), l1 = b.load(lo - s - 1);
@@ -190,26 +306,31 @@ class Jumper {
   /// Diagonal: a cell is a jump point when it is the goal, has a forced neighbour, or starts a
   /// straight run (along q1 or q2, same signs) that reaches a jump point.
   std::uint32_t diagonal(GuardedPos p, int dc, int dr, std::size_t* scanned) const {
-    const BorderedBits& bc = b_.byCol();
-    const BorderedBits& br = b_.byRow();
+    const BorderedBits& bc = b_->byCol();
+    const BorderedBits& br = b_->byRow();
     const std::int64_t sc = dc * bc.stride;
     const std::int64_t step_c = sc + dr, step_r = dr * br.stride + dc;
     std::int64_t i = p.col_major, ir = p.row_major;
+    int col = p.col, row = p.row;
     for (std::uint32_t k = 1;; ++k) {
       i += step_c;
       ir += step_r;
+      col += dc;
+      row += dr;
       ++*scanned;
       if (bc.bit(i)) return 0;
       if (i == goal_.col_major) return k;
       if ((bc.bit(i - sc) && !bc.bit(i - sc + dr)) || (bc.bit(i - dr) && !bc.bit(i + sc - dr))) return k;
-      if ((dc > 0 ? forward(br, ir, goal_.row_major, scanned) : backward(br, ir, goal_.row_major, scanned)) != 0)
+      if ((dc > 0 ? forward<true>(br, ir, goal_.row_major, scanned, row, col)
+                  : backward<true>(br, ir, goal_.row_major, scanned, row, col)) != 0)
         return k;
-      if ((dr > 0 ? forward(bc, i, goal_.col_major, scanned) : backward(bc, i, goal_.col_major, scanned)) != 0)
+      if ((dr > 0 ? forward<false>(bc, i, goal_.col_major, scanned, col, row)
+                  : backward<false>(bc, i, goal_.col_major, scanned, col, row)) != 0)
         return k;
     }
   }
 
-  const GuardedBits& b_;
+  GuardedBits* b_;
   GuardedPos goal_;
 };
 
@@ -280,10 +401,10 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   }
   std::size_t& touched_count = ws->touched_count_;  // this search's touched cells, for the next one
   touched_count = 0;
-  detail::GuardedBits bits(ws->guarded_.data(), n1, n2);
+  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
       n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
-    bits.build(blocked_bits);
+    bits.build();
     ws->guarded_from_ = blocked_bits;
     ws->guarded_revision_ = bits_revision;
     ws->guarded_cols_ = n1;
@@ -292,8 +413,9 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   const Cell goal_cell = grid.cell(goal);
   const detail::OctileHeuristic heuristic{goal_cell.col, goal_cell.row, costs.along_q1, costs.along_q2,
                                           costs.diagonal};
-  const detail::Jumper jumper(
-      bits, detail::GuardedPos{bits.at(goal_cell.col, goal_cell.row), bits.atByRow(goal_cell.col, goal_cell.row)});
+  const detail::Jumper jumper(&bits, detail::GuardedPos{bits.at(goal_cell.col, goal_cell.row),
+                                                        bits.atByRow(goal_cell.col, goal_cell.row), goal_cell.col,
+                                                        goal_cell.row});
   const std::int64_t offset[8] = {n2, -n2, 1, -1, n2 + 1, n2 - 1, -n2 + 1, -n2 - 1};
   const Cell sc = grid.cell(start);
   const double f_start = heuristic(sc.col, sc.row);
@@ -326,7 +448,7 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
     const int col = static_cast<int>(p / static_cast<CellIndex>(n2));
     const int row = static_cast<int>(p - static_cast<CellIndex>(col) * static_cast<CellIndex>(n2));
     const std::int64_t gi = bits.at(col, row);
-    const detail::GuardedPos pos{gi, bits.atByRow(col, row)};
+    const detail::GuardedPos pos{gi, bits.atByRow(col, row), col, row};
     for (unsigned m = detail::successorDirections(bits, gi, d_in); m != 0; m &= m - 1) {
       const int d = __builtin_ctz(m);
       const std::uint32_t k = jumper.jump(pos, d, &result.scanned);

@@ -171,6 +171,46 @@ TEST(JumpPoint, RandomGridsMatchDijkstraAndAStar) {
   EXPECT_GT(none, 100);
 }
 
+TEST(JumpPoint, ReusedCopiesFillTheRowBlocksLaterSearchesNeed) {
+  // With an unchanged revision the copies are taken up again, row-major blocks included: each
+  // search fills only the 64 x 64 blocks its runs along q1 cross, and a later search between
+  // other cells must fill the ones it needs. Grids of many blocks, sparse discs, many searches
+  // on the same bits, each checked against plain A*.
+  std::mt19937 rng(11);
+  sp::SearchWorkspace<> jps_ws, astar_ws;
+  std::uint64_t revision = 1;
+  for (auto [cols, rows] : {std::pair<int, int>{300, 200}, {129, 257}, {400, 65}}) {
+    BitGrid g(cols, rows);
+    for (int k = 0; k < 12; ++k) {
+      const double cx = static_cast<double>(rng() % static_cast<unsigned>(cols));
+      const double cy = static_cast<double>(rng() % static_cast<unsigned>(rows));
+      const double rad = 3.0 + static_cast<double>(rng() % 25);
+      for (int c = 0; c < cols; ++c)
+        for (int r = 0; r < rows; ++r)
+          if (std::hypot(c + 0.5 - cx, r + 0.5 - cy) < rad) g.block(c, r);
+    }
+    ++revision;
+    for (int trial = 0; trial < 30; ++trial) {
+      const sp::CellIndex start = randomFreeCell(g, rng), goal = randomFreeCell(g, rng);
+      if (start == sp::kNoCell || goal == sp::kNoCell) continue;
+      const sp::MoveCosts c = randomCosts(rng);
+      const sp::SearchResult j = sp::jumpPointSearch(g.geometry, g.bits.data(), revision, start, goal, c,
+                                                     sp::SearchOptions{}, sp::StopPredicate{}, &jps_ws);
+      auto blocked = [&g](sp::CellIndex i) { return g.blocked(i); };
+      const sp::SearchResult a = sp::aStar(g.geometry, blocked, sp::AnyMoveAllowed{}, start, goal, c,
+                                           sp::SearchOptions{}, sp::StopPredicate{}, &astar_ws);
+      const std::string where = std::to_string(cols) + "x" + std::to_string(rows) + " trial " + std::to_string(trial);
+      ASSERT_EQ(j.status, a.status) << where;
+      if (j.status == sp::Status::kOk) {
+        ASSERT_NEAR(j.cost, a.cost, 1e-9 * (1.0 + a.cost)) << where;
+        ASSERT_EQ(checkPath(g, jps_ws, start, goal, c, j.cost), "") << where;
+      } else {
+        ASSERT_EQ(j.reached, a.reached) << where;
+      }
+    }
+  }
+}
+
 TEST(JumpPoint, LargeOpenGridsScanAcrossWordBoundaries) {
   // Long runs along q2 cross many 64-bit words; obstacles placed so that forced neighbours sit
   // just before and after word boundaries of the bordered copy.
@@ -299,9 +339,16 @@ TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
   for (auto [cols, rows] : {std::pair<int, int>{1, 1}, {3, 130}, {130, 3}, {64, 64}, {65, 63}, {200, 129}}) {
     BitGrid g(cols, rows);
     for (int k = 0; k < cols * rows / 3; ++k) g.block(static_cast<int>(rng() % cols), static_cast<int>(rng() % rows));
-    std::vector<std::uint64_t> words(2 * sp::detail::guardedWords(cols, rows));
-    sp::detail::GuardedBits b(words.data(), cols, rows);
-    b.build(g.bits.data());
+    std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
+    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data());
+    b.build();
+    // The row-major blocks are filled on demand: fill them in a random order, a few cells'
+    // worth at a time, as scans would.
+    for (int k = 0; k < 40; ++k) {
+      const int c = static_cast<int>(rng() % (cols + 2)) - 1, r = static_cast<int>(rng() % (rows + 2)) - 1;
+      b.ensureRows(r - 1, r + 1, c, c + 64);
+    }
+    b.ensureAllRows();
     for (int c = -1; c <= cols; ++c) {
       for (int r = -1; r <= rows; ++r) {
         const bool inside = c >= 0 && c < cols && r >= 0 && r < rows;
