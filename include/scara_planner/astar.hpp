@@ -14,6 +14,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/grid.hpp"
 #include "scara_planner/storage.hpp"
 
@@ -80,12 +81,6 @@ namespace detail {
 template <typename Ws>
 class OpenList;
 
-/// Words of one bordered copy of the blocked bits that jump point search scans (see
-/// jump_point.hpp): (cols + 2) x (rows + 2) bits behind a 64-bit margin, plus a word either
-/// side for unaligned loads. For a capacity of M cells, (cols + 2)(rows + 2) <= 3M + 6.
-constexpr std::size_t guardedWords(std::size_t cols, std::size_t rows) {
-  return (64 + (cols + 2) * (rows + 2) + 63) / 64 + 2;
-}
 /// One bit per 64 x 64 block of the row-major copy (filled or not).
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
   return (((cols + 63) / 64) * ((rows + 63) / 64) + 63) / 64;
@@ -152,9 +147,9 @@ class SearchWorkspace {
   friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
                             const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
   template <std::size_t M>
-  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, std::uint64_t, CellIndex, CellIndex,
-                                      const MoveCosts&, const SearchOptions&, const StopPredicate&,
-                                      SearchWorkspace<M>*);
+  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*, std::uint64_t,
+                                      CellIndex, CellIndex, const MoveCosts&, const SearchOptions&,
+                                      const StopPredicate&, SearchWorkspace<M>*);
   template <typename Ws>
   friend class detail::OpenList;
 
@@ -188,6 +183,7 @@ class SearchWorkspace {
   std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
   // What guarded_ was built from (jump point search skips the copy while it is unchanged).
   const std::uint64_t* guarded_from_ = nullptr;
+  const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
   std::uint64_t guarded_revision_ = 0;
   int guarded_cols_ = 0, guarded_rows_ = 0;
   std::uint32_t head_[65];  // bucket b's first node, valid where its bit is set

@@ -23,34 +23,6 @@ inline bool jumpPointApplies(const MoveCosts& c, bool corner_cutting) {
 
 namespace detail {
 
-/// A bit-packed grid with a blocked one-cell border: bit kOrigin + (major + 1) * stride +
-/// minor + 1 is cell (major, minor), stride = minor extent + 2. Cells along the minor axis
-/// are contiguous, so a run along it is scanned 64 cells per load. kOrigin leaves room for the
-/// unaligned loads just below the first line.
-struct BorderedBits {
-  static constexpr std::int64_t kOrigin = 64;
-  std::uint64_t* w = nullptr;
-  std::int64_t stride = 0;
-
-  std::int64_t at(int major, int minor) const { return kOrigin + (major + 1) * stride + minor + 1; }
-  bool bit(std::int64_t i) const { return (w[i >> 6] >> (i & 63)) & 1u; }
-  /// Bits i .. i + 63 (bit 0 = cell i).
-  std::uint64_t load(std::int64_t i) const {
-    const std::int64_t k = i >> 6;
-    const int s = static_cast<int>(i & 63);
-    return s == 0 ? w[k] : (w[k] >> s) | (w[k + 1] << (64 - s));
-  }
-  /// Writes the low `len` bits of v at bit i.
-  void store(std::int64_t i, std::uint64_t v, int len) {
-    const std::uint64_t m = len == 64 ? ~0ull : (1ull << len) - 1;
-    v &= m;
-    const std::int64_t k = i >> 6;
-    const int s = static_cast<int>(i & 63);
-    w[k] = (w[k] & ~(m << s)) | (v << s);
-    if (s != 0 && s + len > 64) w[k + 1] = (w[k + 1] & ~(m >> (64 - s))) | (v >> (64 - s));
-  }
-};
-
 /// Transposes a 64 x 64 bit matrix in place: afterwards bit c of a[r] is what bit r of a[c]
 /// was. Six rounds of the recursive block swap (round j exchanges the off-diagonal j x j
 /// blocks); with GCC or Clang the five rounds j >= 2 run on pairs of words in 128-bit vectors
@@ -88,85 +60,43 @@ inline void transpose64(std::uint64_t a[64]) {
 #endif
 }
 
-/// Bits [from, from + 63] of a bit array of `words` words (bits past its end read as 0).
-inline std::uint64_t loadBits(const std::uint64_t* src, std::int64_t words, std::int64_t from) {
-  const std::int64_t w = from >> 6;
-  const int s = static_cast<int>(from & 63);
-  std::uint64_t v = src[w] >> s;
-  if (s != 0 && w + 1 < words) v |= src[w + 1] << (64 - s);
-  return v;
-}
-
-inline std::uint64_t lowBits(int n) { return n >= 64 ? ~0ull : (1ull << n) - 1; }
-
-/// Copies `len` bits of `src` (`src_words` words) from bit `from` to bit `to` of `dst`,
-/// leaving every other bit of dst as it was: masked writes at both ends, whole words between.
-inline void copyBits(std::uint64_t* dst, std::int64_t to, const std::uint64_t* src, std::int64_t src_words,
-                     std::int64_t from, std::int64_t len) {
-  std::int64_t k = to >> 6;
-  const int s = static_cast<int>(to & 63);
-  if (s != 0 && len > 0) {
-    const int n = len < 64 - s ? static_cast<int>(len) : 64 - s;
-    const std::uint64_t m = lowBits(n) << s;
-    dst[k] = (dst[k] & ~m) | ((loadBits(src, src_words, from) << s) & m);
-    ++k;
-    from += n;
-    len -= n;
-  }
-  // Whole words: the source offset within a word stays the same along the way.
-  std::int64_t w = from >> 6;
-  const int sh = static_cast<int>(from & 63);
-  if (sh == 0) {
-    for (; len >= 64; len -= 64, from += 64) dst[k++] = src[w++];
-  } else {
-    for (; len >= 64 && w + 1 < src_words; len -= 64, from += 64, ++w) dst[k++] = (src[w] >> sh) | (src[w + 1] << (64 - sh));
-    for (; len >= 64; len -= 64, from += 64) dst[k++] = loadBits(src, src_words, from);
-  }
-  if (len > 0) {
-    const std::uint64_t m = lowBits(static_cast<int>(len));
-    dst[k] = (dst[k] & ~m) | (loadBits(src, src_words, from) & m);
-  }
-}
-
-/// Sets bits [from, from + len) of dst.
-inline void setBits(std::uint64_t* dst, std::int64_t from, std::int64_t len) {
-  for (; len > 0 && (from & 63) != 0; ++from, --len) dst[from >> 6] |= 1ull << (from & 63);
-  for (; len >= 64; len -= 64, from += 64) dst[from >> 6] = ~0ull;
-  if (len > 0) dst[from >> 6] |= lowBits(static_cast<int>(len));
-}
-
 /// The two bordered copies of the C-space that the search scans: column-major (runs along q2
-/// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits,
-/// in guardedBitsWords(cols, rows) words (the copies, then one bit per 64 x 64 block).
-/// build() fills the column-major copy and the borders of both; the row-major copy is filled
-/// block by block (64 x 64 cells, by bit-matrix transposition) when a scan first needs one,
-/// so a search pays only for the part of the grid its runs along q1 cross.
+/// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits
+/// (BorderedBits). They live in guardedBitsWords(cols, rows) words: the column-major copy,
+/// the row-major one, one bit per 64 x 64 row-major block. The column-major copy may instead
+/// be the caller's (ObstacleMap::borderedBits()), which saves copying it. build() fills the
+/// column-major copy (unless it is the caller's) and the row-major border; the row-major
+/// cells are filled block by block, by bit-matrix transposition, when a scan first needs
+/// them, so a search pays only for the part of the grid its runs along q1 cross.
 class GuardedBits {
  public:
-  /// Over `words` (guardedBitsWords(cols, rows) of them) for the C-space `src` (bit
-  /// col * rows + row set = blocked), which must stay unchanged while the copies are used:
-  /// a GuardedBits over words that build() filled from the same src may take them up again.
-  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src)
-      : src_(src), src_words_((static_cast<std::int64_t>(cols) * rows + 63) / 64), cols_(cols), rows_(rows),
-        block_cols_((cols + 63) / 64) {
-    const std::size_t per = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
-    by_col_.w = words;
-    by_col_.stride = static_cast<std::int64_t>(rows) + 2;
-    by_row_.w = words + per;
-    by_row_.stride = static_cast<std::int64_t>(cols) + 2;
-    filled_ = words + 2 * per;
-    per_ = per;
+  /// Over `words` for the C-space `src` (bit col * rows + row set = blocked) and, when not
+  /// null, its bordered column-major form `by_col`; both must stay unchanged while the copies
+  /// are used. A GuardedBits over words that build() filled from the same C-space may take
+  /// them up again.
+  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col)
+      : src_(src), own_col_(by_col == nullptr), cols_(cols), rows_(rows), block_cols_((cols + 63) / 64) {
+    per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
+    col_w_ = words;
+    row_w_ = words + per_;
+    filled_ = words + 2 * per_;
+    by_col_ = BorderedBits{own_col_ ? col_w_ : by_col, static_cast<std::int64_t>(rows) + 2};
+    by_row_ = BorderedBits{row_w_, static_cast<std::int64_t>(cols) + 2};
   }
 
-  /// Copies the C-space column-major, sets every border bit, and marks every row-major block
-  /// unfilled.
+  /// Copies the C-space column-major (unless the caller's copy is used), sets the row-major
+  /// border and marks every row-major block unfilled.
   void build() {
     const std::int64_t n1 = cols_, n2 = rows_;
-    border(&by_col_, n1, n2);
-    for (std::int64_t col = 0; col < n1; ++col)
-      copyBits(by_col_.w, by_col_.at(static_cast<int>(col), 0), src_, src_words_, col * n2, n2);
-    border(&by_row_, n2, n1);
-    std::memset(filled_, 0, filledBlockWords(static_cast<std::size_t>(cols_), static_cast<std::size_t>(rows_)) * sizeof(std::uint64_t));
+    if (own_col_) {
+      const std::int64_t src_words = (n1 * n2 + 63) / 64;
+      setBorder(col_w_, per_, n1, n2);
+      for (std::int64_t col = 0; col < n1; ++col)
+        copyBits(col_w_, by_col_.at(static_cast<int>(col), 0), src_, src_words, col * n2, n2);
+    }
+    setBorder(row_w_, per_, n2, n1);
+    std::memset(filled_, 0, filledBlockWords(static_cast<std::size_t>(cols_), static_cast<std::size_t>(rows_)) *
+                                sizeof(std::uint64_t));
   }
 
   /// Fills the row-major blocks holding rows [row_lo, row_hi] x columns [col_lo, col_hi]
@@ -195,36 +125,24 @@ class GuardedBits {
 
  private:
   void fillBlock(int band, int bc, std::int64_t id) {
-    const std::int64_t n2 = rows_;
     const int r0 = 64 * band, c0 = 64 * bc;
     const int nr = rows_ - r0 < 64 ? rows_ - r0 : 64;
     const int nc = cols_ - c0 < 64 ? cols_ - c0 : 64;
     const std::uint64_t row_mask = lowBits(nr);
     std::uint64_t block[64];
-    for (int c = 0; c < 64; ++c)
-      block[c] = c < nc ? loadBits(src_, src_words_, static_cast<std::int64_t>(c0 + c) * n2 + r0) & row_mask : 0;
+    for (int c = 0; c < 64; ++c) block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
     transpose64(block);
-    for (int r = 0; r < nr; ++r) by_row_.store(by_row_.at(r0 + r, c0), block[r], nc);
+    for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), block[r], nc);
     filled_[id >> 6] |= 1ull << (id & 63);
   }
 
-  /// The parts of a copy that no cell fills: the margins, the border lines before the first
-  /// and after the last line, and each line's border bits (minor -1 and minor `minor`).
-  void border(BorderedBits* b, std::int64_t major, std::int64_t minor) const {
-    const std::int64_t first = b->at(-1, -1), last = b->at(static_cast<int>(major), static_cast<int>(minor));
-    for (std::int64_t k = 0; k <= (first >> 6); ++k) b->w[k] = ~0ull;
-    setBits(b->w, first, b->stride + 1);
-    for (std::int64_t m = 0; m < major; ++m) setBits(b->w, b->at(static_cast<int>(m), static_cast<int>(minor)), 2);
-    const std::int64_t tail = b->at(static_cast<int>(major), -1);
-    setBits(b->w, tail - 1, last - tail + 2);
-    for (std::int64_t k = (last >> 6) + 1; k < static_cast<std::int64_t>(per_); ++k) b->w[k] = ~0ull;
-  }
-
   BorderedBits by_col_, by_row_;
+  std::uint64_t* col_w_ = nullptr;   // the own column-major copy (unused with the caller's)
+  std::uint64_t* row_w_ = nullptr;   // the row-major copy
   std::uint64_t* filled_ = nullptr;  // one bit per row-major block: filled
   const std::uint64_t* src_;
-  std::int64_t src_words_;
   std::size_t per_ = 0;  // words of one copy
+  bool own_col_;
   int cols_, rows_;
   int block_cols_;
 };
@@ -365,18 +283,23 @@ inline unsigned successorDirections(const GuardedBits& b, std::int64_t i, int d)
 }  // namespace detail
 
 /// Jump point search from start to goal (internal cell indices) on the C-space `blocked_bits`
-/// (bit col * rows + row set = blocked, ObstacleMap::bits()). Every move between free
+/// (bit col * rows + row set = blocked, ObstacleMap::bits()) and, when not null, its bordered
+/// column-major form `bordered_by_col` (BorderedBits layout, stride rows + 2,
+/// ObstacleMap::borderedBits()), which is then scanned in place instead of being copied into
+/// the workspace. Every move between free
 /// neighbours is taken as allowed, diagonal ones included: call it only where
 /// jumpPointApplies(costs, true) (the Planner checks). `bits_revision` != 0 says the bits are
-/// the same as in the last call with this workspace, pointer and revision (see
-/// ObstacleMap::revision()), so their bordered copies are reused; 0 always copies. The path is
+/// the same as in the last call with this workspace, pointers and revision (see
+/// ObstacleMap::revision()), so the bordered copies in the workspace are reused; 0 always
+/// rebuilds them. The path is
 /// read back with extractPath(). SearchResult::expanded counts jump points taken from the open
 /// list, `scanned` the cells jumped over; on kNoPath `reached` is the size of the start's
 /// component (counted by a flood fill). Statuses: kOk, kNoPath, kBudgetExhausted, kStopped,
 /// kCapacityExceeded.
 template <std::size_t MaxCells>
-SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits, std::uint64_t bits_revision,
-                             CellIndex start, CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
+SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits,
+                             const std::uint64_t* bordered_by_col, std::uint64_t bits_revision, CellIndex start,
+                             CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
                              const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
   using Ws = SearchWorkspace<MaxCells>;
   using Entry = typename Ws::HeapEntry;
@@ -401,11 +324,12 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   }
   std::size_t& touched_count = ws->touched_count_;  // this search's touched cells, for the next one
   touched_count = 0;
-  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits);
+  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
-      n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
+      bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
     bits.build();
     ws->guarded_from_ = blocked_bits;
+    ws->guarded_by_col_ = bordered_by_col;
     ws->guarded_revision_ = bits_revision;
     ws->guarded_cols_ = n1;
     ws->guarded_rows_ = n2;
@@ -493,6 +417,15 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   result.reached = tail;
   result.status = Status::kNoPath;
   return result;
+}
+
+/// jumpPointSearch() without the bordered column-major form: the search copies the C-space
+/// into that layout itself (into the workspace, kept while `bits_revision` is unchanged).
+template <std::size_t MaxCells>
+SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits, std::uint64_t bits_revision,
+                             CellIndex start, CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
+                             const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
+  return jumpPointSearch(grid, blocked_bits, nullptr, bits_revision, start, goal, costs, options, stop, ws);
 }
 
 }  // namespace scara_planner

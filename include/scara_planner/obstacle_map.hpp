@@ -1,5 +1,7 @@
 // The C-space: circles in the XY plane mapped, in closed form, to blocked joint-space cells.
-// Storage is one bit per cell, column-major, so a joint-1 column is a contiguous bit run.
+// Storage is one bit per cell, column-major, so a joint-1 column is a contiguous bit run; a
+// second copy in the bordered layout that jump point search scans (detail::BorderedBits) is
+// kept in step with it.
 // Each circle remembers the columns it can touch (its footprint); adding, removing or moving
 // one circle re-rasterises only those columns. MaxCells / MaxObstacles > 0 select fixed-size
 // storage (no heap); 0 selects growable storage.
@@ -9,6 +11,7 @@
 #include <cstring>
 
 #include "scara_planner/collision.hpp"
+#include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"
 #include "scara_planner/grid.hpp"
 #include "scara_planner/storage.hpp"
@@ -35,6 +38,8 @@ struct CSpaceOptions {
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
 class ObstacleMap {
   static constexpr std::size_t kWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
+  // (cols + 2)(rows + 2) <= 3 MaxCells + 6 for any grid of at most MaxCells cells.
+  static constexpr std::size_t kBorderedWords = MaxCells == 0 ? 0 : (64 + 3 * MaxCells + 6 + 63) / 64 + 2;
 
  public:
   /// Sets robot, grid and options and removes every obstacle. Fails with kInvalidRobot,
@@ -53,16 +58,19 @@ class ObstacleMap {
         return Status::kInvalidGrid;
     }
     const std::size_t words = (grid.cellCount() + 63) / 64;
-    if (!bits_.resize(words)) return Status::kCapacityExceeded;
+    const std::size_t bordered_words =
+        detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
+    if (!bits_.resize(words) || !bordered_.resize(bordered_words)) return Status::kCapacityExceeded;
     robot_ = robot;
     grid_ = grid;
     options_ = options;
     slots_.clear();
     free_slots_.clear();
     active_count_ = 0;
-    std::memset(bits_.data(), 0, words * sizeof(std::uint64_t));
-    ++revision_;
+    empty_ = false;
     configured_ = true;
+    clearBitmaps();
+    ++revision_;
     return Status::kOk;
   }
 
@@ -153,7 +161,7 @@ class ObstacleMap {
     free_slots_.clear();
     active_count_ = 0;
     ++revision_;
-    if (bits_.size() > 0) std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
+    clearBitmaps();
   }
 
   std::size_t obstacleCount() const { return active_count_; }
@@ -167,6 +175,9 @@ class ObstacleMap {
   bool blocked(CellIndex i) const { return (bits_.data()[i >> 6] >> (i & 63u)) & 1u; }
   bool blocked(const Cell& c) const { return blocked(grid_.index(c)); }
   const std::uint64_t* bits() const { return bits_.data(); }
+  /// The same cells in the bordered column-major layout (detail::BorderedBits, stride rows + 2,
+  /// detail::guardedWords(cols, rows) words, every border bit set).
+  const std::uint64_t* borderedBits() const { return bordered_.data(); }
   std::size_t blockedCount() const {
     std::size_t n = 0;
     for (std::size_t w = 0; w < bits_.size(); ++w) n += static_cast<std::size_t>(__builtin_popcountll(bits_[w]));
@@ -223,6 +234,15 @@ class ObstacleMap {
     int n_ranges = 0;
     bool active = false;
   };
+
+  /// Frees every cell of both bitmaps (no-op when nothing was set since the last time).
+  void clearBitmaps() {
+    if (empty_ || bits_.size() == 0) return;
+    std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
+    std::memset(bordered_.data(), 0, bordered_.size() * sizeof(std::uint64_t));
+    detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
+    empty_ = true;
+  }
 
   void place(std::size_t slot, const CircleObstacle& c) {
     Slot& sl = slots_[slot];
@@ -297,20 +317,26 @@ class ObstacleMap {
   void rasterizeColumns(const Slot& s, int first_col, int last_col) {
     columns_rasterized_ += static_cast<std::size_t>(last_col - first_col + 1);
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     runsOf(s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
       const std::size_t base = static_cast<std::size_t>(col) * n2;
-      setBits(base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
+      setBits(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
+      const std::int64_t at = b.at(col, first);
+      setBits(bordered_.data(), static_cast<std::size_t>(at), static_cast<std::size_t>(at + (last - first)));
+      empty_ = false;
     });
   }
 
   void clearColumn(int col) {
     const std::size_t base = static_cast<std::size_t>(col) * static_cast<std::size_t>(grid_.rows());
-    clearBits(base, base + grid_.rows() - 1);
+    clearBits(bits_.data(), base, base + grid_.rows() - 1);
+    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
+    const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
+    clearBits(bordered_.data(), at, at + grid_.rows() - 1);
   }
 
-  /// Sets bits [first, last] inclusive.
-  void setBits(std::size_t first, std::size_t last) {
-    std::uint64_t* w = bits_.data();
+  /// Sets bits [first, last] inclusive of w.
+  static void setBits(std::uint64_t* w, std::size_t first, std::size_t last) {
     std::size_t fw = first >> 6, lw = last >> 6;
     const std::uint64_t fmask = ~0ull << (first & 63u);
     const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
@@ -319,8 +345,7 @@ class ObstacleMap {
     for (std::size_t i = fw + 1; i < lw; ++i) w[i] = ~0ull;
     w[lw] |= lmask;
   }
-  void clearBits(std::size_t first, std::size_t last) {
-    std::uint64_t* w = bits_.data();
+  static void clearBits(std::uint64_t* w, std::size_t first, std::size_t last) {
     std::size_t fw = first >> 6, lw = last >> 6;
     const std::uint64_t fmask = ~0ull << (first & 63u);
     const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
@@ -334,11 +359,13 @@ class ObstacleMap {
   GridGeometry grid_{};
   CSpaceOptions options_{};
   Buffer<std::uint64_t, kWords> bits_;
+  Buffer<std::uint64_t, kBorderedWords> bordered_;
   Buffer<Slot, MaxObstacles> slots_;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
   std::size_t active_count_ = 0;
   std::size_t columns_rasterized_ = 0;
   std::uint64_t revision_ = 0;
+  bool empty_ = false;  // both bitmaps known to hold no blocked cell
   bool configured_ = false;
 };
 

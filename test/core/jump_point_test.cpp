@@ -340,7 +340,7 @@ TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
     BitGrid g(cols, rows);
     for (int k = 0; k < cols * rows / 3; ++k) g.block(static_cast<int>(rng() % cols), static_cast<int>(rng() % rows));
     std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
-    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data());
+    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
     b.build();
     // The row-major blocks are filled on demand: fill them in a random order, a few cells'
     // worth at a time, as scans would.

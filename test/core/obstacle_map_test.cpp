@@ -22,6 +22,22 @@ std::vector<bool> rebuilt(const sp::Robot& robot, const sp::GridGeometry& g, con
   return blockedById(m);
 }
 
+/// The map's bordered copy (what jump point search scans) holds the same cells as blocked()
+/// and a blocked one-cell border. Returns the first difference, or "".
+template <typename Map>
+std::string borderedMismatch(const Map& m) {
+  const sp::GridGeometry& g = m.grid();
+  const sp::detail::BorderedBits b{m.borderedBits(), static_cast<std::int64_t>(g.rows()) + 2};
+  for (int c = -1; c <= g.cols(); ++c) {
+    for (int r = -1; r <= g.rows(); ++r) {
+      const bool inside = c >= 0 && c < g.cols() && r >= 0 && r < g.rows();
+      const bool want = !inside || m.blocked(sp::Cell{c, r});
+      if (b.bit(b.at(c, r)) != want) return "cell (" + std::to_string(c) + ", " + std::to_string(r) + ")";
+    }
+  }
+  return "";
+}
+
 TEST(ObstacleMap, IncrementalUpdatesEqualFullRebuild) {
   const unsigned seed = testSeed(99);
   std::mt19937 rng(seed);
@@ -33,6 +49,7 @@ TEST(ObstacleMap, IncrementalUpdatesEqualFullRebuild) {
     sp::CSpaceOptions o;
     o.mode = mode;
     ASSERT_EQ(m.configure(robot, g, o), sp::Status::kOk);
+    ASSERT_EQ(borderedMismatch(m), "");
     std::vector<sp::CircleObstacle> circles;
     std::vector<sp::ObstacleId> ids;
     for (int step = 0; step < 200; ++step) {
@@ -56,7 +73,11 @@ TEST(ObstacleMap, IncrementalUpdatesEqualFullRebuild) {
       }
       ASSERT_EQ(m.obstacleCount(), circles.size());
       ASSERT_EQ(blockedById(m), rebuilt(robot, g, circles, mode)) << "step " << step << " seed " << seed;
+      ASSERT_EQ(borderedMismatch(m), "") << "step " << step << " seed " << seed;
     }
+    m.clear();
+    ASSERT_EQ(borderedMismatch(m), "");
+    ASSERT_EQ(m.blockedCount(), 0u);
   }
 }
 
@@ -115,6 +136,7 @@ TEST(ObstacleMap, CapacityOfFixedStorageIsEnforced) {
   ASSERT_EQ(m.configure(robot, g, sp::CSpaceOptions{}), sp::Status::kOk);
   EXPECT_EQ(m.add(sp::CircleObstacle{0.3, 0.3, 0.05}), sp::Status::kOk);
   EXPECT_EQ(m.add(sp::CircleObstacle{0.3, -0.3, 0.05}), sp::Status::kOk);
+  EXPECT_EQ(borderedMismatch(m), "");
   EXPECT_EQ(m.add(sp::CircleObstacle{-0.3, 0.3, 0.05}), sp::Status::kCapacityExceeded);
   sp::ObstacleMap<100, 2> small;
   EXPECT_EQ(small.configure(robot, g, sp::CSpaceOptions{}), sp::Status::kCapacityExceeded);
