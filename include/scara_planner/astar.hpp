@@ -124,7 +124,7 @@ class SearchWorkspace {
   /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
     if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(detail::guardedBitsWords(cols, rows)) ||
-        !touched_.reserve(cols * rows))
+        !touched_.reserve(cols * rows) || !jump_len_.reserve(cols * rows))
       return Status::kCapacityExceeded;
     return Status::kOk;
   }
@@ -132,6 +132,9 @@ class SearchWorkspace {
   /// point search the parent lies one or more cells away in that direction.
   std::uint8_t parent(CellIndex c) const { return static_cast<std::uint8_t>(state_.data()[c] & kParentMask); }
   bool closed(CellIndex c) const { return (state_.data()[c] & kClosedBit) != 0; }
+  /// After jump point search: how many cells back, in the parent direction, the parent of an
+  /// open or closed cell with a parent lies.
+  std::uint32_t jumpLength(CellIndex c) const { return jump_len_.data()[c]; }
   /// Cost from the start of an open or closed cell of the last search; +inf for an unseen one.
   double g(CellIndex c) const {
     return (state_.data()[c] & (kOpenBit | kClosedBit)) ? g_.data()[c] : std::numeric_limits<double>::infinity();
@@ -177,6 +180,9 @@ class SearchWorkspace {
   ScratchArray<Node, MaxCells> nodes_;
   ScratchArray<HeapEntry, MaxCells> low_;
   ScratchArray<std::uint64_t, detail::guardedCapacity(MaxCells)> guarded_;
+  // Jump point search: cells from each open or closed jump point back to its parent (valid
+  // where the state has a parent direction).
+  ScratchArray<std::uint32_t, MaxCells> jump_len_;
   // Jump point search clears only the cells it touched: state_ is zero on [0, zero_upto_)
   // except at touched_[0 .. touched_count_). A* and the no-path flood fill dirty everything.
   ScratchArray<CellIndex, MaxCells> touched_;
@@ -552,18 +558,21 @@ std::size_t extractPath(const GridGeometry& grid, const SearchWorkspace<MaxCells
       c = static_cast<CellIndex>(static_cast<std::int64_t>(c) - step);
       continue;
     }
-    const double gc = ws.g(c);
+    // After jump point search the parent jump point lies jump_len_ cells back; the cells
+    // between are the straight run the search jumped over.
+    const std::uint32_t k_len = ws.jumpLength(c);
     const Cell at = grid.cell(c);
+    const int back_col = at.col - static_cast<int>(k_len) * detail::kDirCol[k];
+    const int back_row = at.row - static_cast<int>(k_len) * detail::kDirRow[k];
+    if (k_len == 0 || back_col < 0 || back_col >= grid.cols() || back_row < 0 || back_row >= grid.rows()) return 0;
+    if (len + k_len - 1 > capacity) return 0;
     std::int64_t q = c;
-    for (std::uint32_t j = 1;; ++j) {
+    for (std::uint32_t j = 1; j < k_len; ++j) {
       q -= step;
-      const int qc = at.col - static_cast<int>(j) * detail::kDirCol[k];
-      const int qr = at.row - static_cast<int>(j) * detail::kDirRow[k];
-      if (q < 0 || q >= n || qc < 0 || qc >= grid.cols() || qr < 0 || qr >= grid.rows()) return 0;
-      if (ws.closed(static_cast<CellIndex>(q)) && ws.g(static_cast<CellIndex>(q)) + ws.segmentCost(k, j) == gc) break;
-      if (len >= capacity) return 0;
       cells[len++] = static_cast<CellIndex>(q);
     }
+    q -= step;
+    if (q < 0 || q >= n || !ws.closed(static_cast<CellIndex>(q))) return 0;
     c = static_cast<CellIndex>(q);
   }
   for (std::size_t i = 0; i < len / 2; ++i) {

@@ -316,6 +316,7 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   double* g = ws->g_.data();
   std::uint8_t* state = ws->state_.data();
   CellIndex* touched = ws->touched_.data();
+  std::uint32_t* jump_len = ws->jump_len_.data();
   if (ws->zero_upto_ >= n) {
     for (std::size_t i = 0; i < ws->touched_count_; ++i) state[touched[i]] = 0;
   } else {
@@ -385,6 +386,7 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
       g[q] = ng;
       if (st == 0) touched[touched_count++] = q;
       state[q] = static_cast<std::uint8_t>(Ws::kOpenBit | d);
+      jump_len[q] = k;
       const int qc = col + detail::kDirCol[d] * static_cast<int>(k);
       const int qr = row + detail::kDirRow[d] * static_cast<int>(k);
       if (!open.push(Entry{ng + heuristic(qc, qr), ng, q})) {
