@@ -22,3 +22,8 @@ target_compile_definitions(scara_bench PRIVATE
 add_executable(search_steps search_steps.cpp)
 target_link_libraries(search_steps PRIVATE scara_planner_tools)
 target_compile_options(search_steps PRIVATE -Wall -Wextra)
+
+# configure / setObstacles / plan of one problem, timed separately (bench/README.md).
+add_executable(plan_phases plan_phases.cpp)
+target_link_libraries(plan_phases PRIVATE scara_planner_tools)
+target_compile_options(plan_phases PRIVATE -Wall -Wextra)

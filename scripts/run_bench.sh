@@ -39,7 +39,7 @@ echo "== build ($build, Release, -j$jobs)"
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSCARA_PLANNER_BUILD_BENCH=ON \
   -DSCARA_PLANNER_BUILD_TESTS=OFF -DSCARA_PLANNER_BUILD_ROS=OFF >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log" >&2; exit 2; }
-cmake --build "$build" -j "$jobs" --target scara_bench search_steps
+cmake --build "$build" -j "$jobs" --target scara_bench search_steps plan_phases
 
 # The ROS plan service, reference case, from the C++ client src/ros/plan_service_bench.cpp
 # (rostest: a real master, the real node). Its printed figures become rows of the table.
