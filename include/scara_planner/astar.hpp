@@ -123,9 +123,17 @@ class SearchWorkspace {
   }
   /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(detail::guardedBitsWords(cols, rows)) ||
-        !touched_.reserve(cols * rows) || !jump_len_.reserve(cols * rows))
+    const std::size_t words = detail::guardedBitsWords(cols, rows);
+    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(words) || !touched_.reserve(cols * rows) ||
+        !jump_len_.reserve(cols * rows))
       return Status::kCapacityExceeded;
+    if (words > guarded_zeroed_) {
+      // Once per size: the copies are then filled piecewise (masked writes next to bits not
+      // filled yet), so every word must hold a defined value from the start.
+      std::memset(guarded_.data(), 0, words * sizeof(std::uint64_t));
+      guarded_zeroed_ = words;
+      guarded_from_ = nullptr;  // whatever was built there is gone
+    }
     return Status::kOk;
   }
   /// Parent direction of a closed or open cell (0..7), or kNoParent for the start. After jump
@@ -189,6 +197,7 @@ class SearchWorkspace {
   std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
   // What guarded_ was built from (jump point search skips the copy while it is unchanged).
   const std::uint64_t* guarded_from_ = nullptr;
+  std::size_t guarded_zeroed_ = 0;  // guarded_ words set to defined values
   const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
   std::uint64_t guarded_revision_ = 0;
   int guarded_cols_ = 0, guarded_rows_ = 0;
