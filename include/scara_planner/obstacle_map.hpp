@@ -320,39 +320,19 @@ class ObstacleMap {
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     runsOf(s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
       const std::size_t base = static_cast<std::size_t>(col) * n2;
-      setBits(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
+      detail::setBitRange(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
       const std::int64_t at = b.at(col, first);
-      setBits(bordered_.data(), static_cast<std::size_t>(at), static_cast<std::size_t>(at + (last - first)));
+      detail::setBitRange(bordered_.data(), static_cast<std::size_t>(at), static_cast<std::size_t>(at + (last - first)));
       empty_ = false;
     });
   }
 
   void clearColumn(int col) {
     const std::size_t base = static_cast<std::size_t>(col) * static_cast<std::size_t>(grid_.rows());
-    clearBits(bits_.data(), base, base + grid_.rows() - 1);
+    detail::clearBitRange(bits_.data(), base, base + grid_.rows() - 1);
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
     const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
-    clearBits(bordered_.data(), at, at + grid_.rows() - 1);
-  }
-
-  /// Sets bits [first, last] inclusive of w.
-  static void setBits(std::uint64_t* w, std::size_t first, std::size_t last) {
-    std::size_t fw = first >> 6, lw = last >> 6;
-    const std::uint64_t fmask = ~0ull << (first & 63u);
-    const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
-    if (fw == lw) { w[fw] |= fmask & lmask; return; }
-    w[fw] |= fmask;
-    for (std::size_t i = fw + 1; i < lw; ++i) w[i] = ~0ull;
-    w[lw] |= lmask;
-  }
-  static void clearBits(std::uint64_t* w, std::size_t first, std::size_t last) {
-    std::size_t fw = first >> 6, lw = last >> 6;
-    const std::uint64_t fmask = ~0ull << (first & 63u);
-    const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
-    if (fw == lw) { w[fw] &= ~(fmask & lmask); return; }
-    w[fw] &= ~fmask;
-    for (std::size_t i = fw + 1; i < lw; ++i) w[i] = 0;
-    w[lw] &= ~lmask;
+    detail::clearBitRange(bordered_.data(), at, at + grid_.rows() - 1);
   }
 
   Robot robot_{};

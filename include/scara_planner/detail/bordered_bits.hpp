@@ -84,26 +84,51 @@ inline void copyBits(std::uint64_t* dst, std::int64_t to, const std::uint64_t* s
   }
 }
 
-/// Sets bits [from, from + len) of dst.
-inline void setBits(std::uint64_t* dst, std::int64_t from, std::int64_t len) {
-  for (; len > 0 && (from & 63) != 0; ++from, --len) dst[from >> 6] |= 1ull << (from & 63);
-  for (; len >= 64; len -= 64, from += 64) dst[from >> 6] = ~0ull;
-  if (len > 0) dst[from >> 6] |= lowBits(static_cast<int>(len));
+/// Sets bits [first, last] (inclusive) of w.
+inline void setBitRange(std::uint64_t* w, std::size_t first, std::size_t last) {
+  const std::size_t fw = first >> 6, lw = last >> 6;
+  const std::uint64_t fmask = ~0ull << (first & 63u);
+  const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
+  if (fw == lw) {
+    w[fw] |= fmask & lmask;
+    return;
+  }
+  w[fw] |= fmask;
+  for (std::size_t i = fw + 1; i < lw; ++i) w[i] = ~0ull;
+  w[lw] |= lmask;
+}
+
+/// Clears bits [first, last] (inclusive) of w.
+inline void clearBitRange(std::uint64_t* w, std::size_t first, std::size_t last) {
+  const std::size_t fw = first >> 6, lw = last >> 6;
+  const std::uint64_t fmask = ~0ull << (first & 63u);
+  const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
+  if (fw == lw) {
+    w[fw] &= ~(fmask & lmask);
+    return;
+  }
+  w[fw] &= ~fmask;
+  for (std::size_t i = fw + 1; i < lw; ++i) w[i] = 0;
+  w[lw] &= ~lmask;
 }
 
 /// Sets the bits of a bordered copy (`words` words, major x minor cells) that no cell owns:
 /// the margins, the border lines before the first and after the last line, and each line's
 /// two border bits. The cells' bits are left as they were.
 inline void setBorder(std::uint64_t* w, std::size_t words, std::int64_t major, std::int64_t minor) {
-  BorderedBits b{w, minor + 2};
+  const BorderedBits b{w, minor + 2};
+  auto set = [w](std::int64_t first, std::int64_t last) {
+    setBitRange(w, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+  };
   const std::int64_t first = b.at(-1, -1), last = b.at(static_cast<int>(major), static_cast<int>(minor));
   for (std::int64_t k = 0; k < (first >> 6); ++k) w[k] = ~0ull;
-  setBits(w, first, b.stride + 1);
-  for (std::int64_t m = 0; m < major; ++m) setBits(w, b.at(static_cast<int>(m), static_cast<int>(minor)), 2);
-  const std::int64_t tail = b.at(static_cast<int>(major), -1);
-  setBits(w, tail - 1, last - tail + 2);
+  set(first, b.at(0, -1));  // the line before the first, and the first line's own border bit
+  for (std::int64_t m = 0; m < major; ++m) {
+    const std::int64_t end = b.at(static_cast<int>(m), static_cast<int>(minor));
+    set(end, end + 1);  // this line's last border bit and the next line's first
+  }
+  set(b.at(static_cast<int>(major), -1), last);  // the line after the last
   for (std::int64_t k = (last >> 6) + 1; k < static_cast<std::int64_t>(words); ++k) w[k] = ~0ull;
 }
-
 }  // namespace detail
 }  // namespace scara_planner
