@@ -85,9 +85,14 @@ class OpenList;
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
   return (((cols + 63) / 64) * ((rows + 63) / 64) + 63) / 64;
 }
-/// Everything GuardedBits needs: both copies (column- and row-major) and the block bits.
+/// What GuardedBits needs when the caller has the column-major copy: the row-major copy and
+/// the block bits.
+constexpr std::size_t guardedRowWords(std::size_t cols, std::size_t rows) {
+  return guardedWords(cols, rows) + filledBlockWords(cols, rows);
+}
+/// Everything GuardedBits needs with its own column-major copy (after the above).
 constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
-  return 2 * guardedWords(cols, rows) + filledBlockWords(cols, rows);
+  return guardedRowWords(cols, rows) + guardedWords(cols, rows);
 }
 /// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
 /// (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1 bits.
@@ -127,12 +132,10 @@ class SearchWorkspace {
     if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(words) || !touched_.reserve(cols * rows) ||
         !jump_len_.reserve(cols * rows))
       return Status::kCapacityExceeded;
-    if (words > guarded_zeroed_) {
-      // Once per size: the copies are then filled piecewise (masked writes next to bits not
-      // filled yet), so every word must hold a defined value from the start.
-      std::memset(guarded_.data(), 0, words * sizeof(std::uint64_t));
-      guarded_zeroed_ = words;
-      guarded_from_ = nullptr;  // whatever was built there is gone
+    if (words > guarded_reserved_) {  // possibly new memory: nothing in it is defined
+      guarded_reserved_ = words;
+      guarded_defined_ = 0;
+      guarded_from_ = nullptr;
     }
     return Status::kOk;
   }
@@ -178,6 +181,14 @@ class SearchWorkspace {
     CellIndex cell;
     std::uint32_t next;
   };
+  /// Gives the first `words` words of guarded_ defined values (zero) where they have none yet.
+  /// The copies are filled piecewise, with masked writes beside bits not filled yet, so every
+  /// word they use must be defined from the start; each word is zeroed once per allocation.
+  void defineGuarded(std::size_t words) {
+    if (words <= guarded_defined_) return;
+    std::memset(guarded_.data() + guarded_defined_, 0, (words - guarded_defined_) * sizeof(std::uint64_t));
+    guarded_defined_ = words;
+  }
   void begin(SearchAlgorithm a, const MoveCosts& c) {
     last_ = a;
     const double m[8] = {c.along_q1, c.along_q1, c.along_q2, c.along_q2, c.diagonal, c.diagonal, c.diagonal, c.diagonal};
@@ -197,7 +208,7 @@ class SearchWorkspace {
   std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
   // What guarded_ was built from (jump point search skips the copy while it is unchanged).
   const std::uint64_t* guarded_from_ = nullptr;
-  std::size_t guarded_zeroed_ = 0;  // guarded_ words set to defined values
+  std::size_t guarded_reserved_ = 0, guarded_defined_ = 0;  // guarded_: words asked for, words defined
   const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
   std::uint64_t guarded_revision_ = 0;
   int guarded_cols_ = 0, guarded_rows_ = 0;

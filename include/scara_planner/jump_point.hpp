@@ -62,9 +62,10 @@ inline void transpose64(std::uint64_t a[64]) {
 
 /// The two bordered copies of the C-space that the search scans: column-major (runs along q2
 /// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits
-/// (BorderedBits). They live in guardedBitsWords(cols, rows) words: the column-major copy,
-/// the row-major one, one bit per 64 x 64 row-major block. The column-major copy may instead
-/// be the caller's (ObstacleMap::borderedBits()), which saves copying it. build() fills the
+/// (BorderedBits). They live in guardedBitsWords(cols, rows) words: the row-major copy, one
+/// bit per 64 x 64 row-major block, the column-major copy. The column-major copy may instead
+/// be the caller's (ObstacleMap::borderedBits()), which saves copying it; then only the first
+/// guardedRowWords(cols, rows) words are used. build() fills the
 /// column-major copy (unless it is the caller's) and the row-major border; the row-major
 /// cells are filled block by block, by bit-matrix transposition, when a scan first needs
 /// them, so a search pays only for the part of the grid its runs along q1 cross.
@@ -77,9 +78,9 @@ class GuardedBits {
   GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col)
       : src_(src), own_col_(by_col == nullptr), cols_(cols), rows_(rows), block_cols_((cols + 63) / 64) {
     per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
-    col_w_ = words;
-    row_w_ = words + per_;
-    filled_ = words + 2 * per_;
+    row_w_ = words;
+    filled_ = words + per_;
+    col_w_ = words + guardedRowWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     by_col_ = BorderedBits{own_col_ ? col_w_ : by_col, static_cast<std::int64_t>(rows) + 2};
     by_row_ = BorderedBits{row_w_, static_cast<std::int64_t>(cols) + 2};
   }
@@ -325,6 +326,8 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   }
   std::size_t& touched_count = ws->touched_count_;  // this search's touched cells, for the next one
   touched_count = 0;
+  const std::size_t cols = static_cast<std::size_t>(n1), rows = static_cast<std::size_t>(n2);
+  ws->defineGuarded(bordered_by_col ? detail::guardedRowWords(cols, rows) : detail::guardedBitsWords(cols, rows));
   detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
       bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {

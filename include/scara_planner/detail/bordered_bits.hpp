@@ -34,9 +34,12 @@ struct BorderedBits {
   }
 };
 
+/// The n lowest bits set (n in 0 .. 64).
+inline std::uint64_t lowBits(int n) { return n >= 64 ? ~0ull : (1ull << n) - 1; }
+
 /// Writes the low `len` bits of v at bit i of w, leaving the other bits as they were.
 inline void storeBits(std::uint64_t* w, std::int64_t i, std::uint64_t v, int len) {
-  const std::uint64_t m = len == 64 ? ~0ull : (1ull << len) - 1;
+  const std::uint64_t m = lowBits(len);
   v &= m;
   const std::int64_t k = i >> 6;
   const int s = static_cast<int>(i & 63);
@@ -52,8 +55,6 @@ inline std::uint64_t loadBits(const std::uint64_t* src, std::int64_t words, std:
   if (s != 0 && w + 1 < words) v |= src[w + 1] << (64 - s);
   return v;
 }
-
-inline std::uint64_t lowBits(int n) { return n >= 64 ? ~0ull : (1ull << n) - 1; }
 
 /// Copies `len` bits of `src` (`src_words` words) from bit `from` to bit `to` of `dst`,
 /// leaving every other bit of dst as it was: masked writes at both ends, whole words between.
