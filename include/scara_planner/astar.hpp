@@ -152,6 +152,17 @@ class SearchWorkspace {
   }
   /// The search that filled this workspace last.
   SearchAlgorithm lastAlgorithm() const { return last_; }
+  /// Row-major 64 x 64 blocks that jump point searches have filled since the copies were last
+  /// rebuilt (for benchmarks: how much of the grid runs along q1 reached); 0 before any.
+  std::size_t rowBlocksFilled() const {
+    if (guarded_from_ == nullptr) return 0;
+    const std::size_t cols = static_cast<std::size_t>(guarded_cols_), rows = static_cast<std::size_t>(guarded_rows_);
+    const std::uint64_t* filled = guarded_.data() + detail::guardedWords(cols, rows);
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < detail::filledBlockWords(cols, rows); ++k)
+      n += static_cast<std::size_t>(__builtin_popcountll(filled[k]));
+    return n;
+  }
   /// Cost of k moves in direction d of the last search, computed exactly as the search did.
   double segmentCost(std::uint8_t d, std::uint32_t k) const {
     return k == 1 ? move_cost_[d] : static_cast<double>(k) * move_cost_[d];

@@ -67,6 +67,7 @@ class ObstacleMap {
     slots_.clear();
     free_slots_.clear();
     active_count_ = 0;
+    columns_rasterized_ = 0;
     empty_ = false;
     configured_ = true;
     clearBitmaps();

@@ -103,6 +103,8 @@ class Planner {
   const MoveCosts& moveCosts() const { return costs_; }
   /// The search plan() runs: kJumpPoint or kAStar (kAuto resolved at configure()).
   SearchAlgorithm searchAlgorithm() const { return use_jump_point_ ? SearchAlgorithm::kJumpPoint : SearchAlgorithm::kAStar; }
+  /// The search state of the last plan() (costs, parents, jump point copies), read-only.
+  const SearchWorkspace<MaxCells>& workspace() const { return workspace_; }
   Map& obstacles() { return map_; }
   const Map& obstacles() const { return map_; }
 

@@ -208,6 +208,10 @@ TEST(JumpPoint, ReusedCopiesFillTheRowBlocksLaterSearchesNeed) {
         ASSERT_EQ(j.reached, a.reached) << where;
       }
     }
+    // The blocks filled so far are counted, never more than the grid has.
+    const std::size_t blocks = static_cast<std::size_t>((cols + 63) / 64) * static_cast<std::size_t>((rows + 63) / 64);
+    EXPECT_GT(jps_ws.rowBlocksFilled(), 0u);
+    EXPECT_LE(jps_ws.rowBlocksFilled(), blocks);
   }
 }
 

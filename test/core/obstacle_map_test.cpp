@@ -99,6 +99,9 @@ TEST(ObstacleMap, MovingOneCircleTouchesOnlyItsColumns) {
   // extra work equal to its footprint, which is disjoint from the moved one's.
   EXPECT_EQ(blockedById(m), rebuilt(robot, g, {sp::CircleObstacle{0.45, -0.30, 0.03}, sp::CircleObstacle{-0.06, 0.50, 0.03}},
                                     sp::CellMode::kConservative));
+  // The count is per configuration.
+  ASSERT_EQ(m.configure(robot, g, sp::CSpaceOptions{}), sp::Status::kOk);
+  EXPECT_EQ(m.columnsRasterized(), 0u);
 }
 
 TEST(ObstacleMap, RejectsBadInputAndKeepsState) {
