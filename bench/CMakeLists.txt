@@ -27,3 +27,8 @@ target_compile_options(search_steps PRIVATE -Wall -Wextra)
 add_executable(plan_phases plan_phases.cpp)
 target_link_libraries(plan_phases PRIVATE scara_planner_tools)
 target_compile_options(plan_phases PRIVATE -Wall -Wextra)
+
+# One hash of the C-spaces of many seeded random maps, to compare two builds (bench/README.md).
+add_executable(cspace_hash cspace_hash.cpp)
+target_link_libraries(cspace_hash PRIVATE scara_planner_tools)
+target_compile_options(cspace_hash PRIVATE -Wall -Wextra)

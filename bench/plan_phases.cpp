@@ -85,8 +85,14 @@ int main(int argc, char** argv) {
     t_plan.push_back(ms(t2, t3));
     t_all.push_back(ms(t0, t3));
   }
-  std::printf("%s @ %g deg: %d cells, %zu expanded (%s), %zu scanned, cost %.6f rad\n", which.c_str(), step,
-              static_cast<int>(planner.grid().cellCount()), r.expanded, sp::toString(r.algorithm), r.scanned, r.cost);
+  std::printf("%s @ %g deg: %d cells (%d x %d), %zu expanded (%s), %zu scanned, cost %.6f rad\n", which.c_str(), step,
+              static_cast<int>(planner.grid().cellCount()), planner.grid().cols(), planner.grid().rows(), r.expanded,
+              sp::toString(r.algorithm), r.scanned, r.cost);
+  // Work of the last repetition: columns x circles rasterised by its setObstacles, row-major
+  // blocks its search filled (each repetition reconfigures, so every one starts from none).
+  std::printf("columns rasterised %zu, row-major 64 x 64 blocks filled %zu of %zu\n",
+              planner.obstacles().columnsRasterized(), planner.workspace().rowBlocksFilled(),
+              static_cast<std::size_t>((planner.grid().cols() + 63) / 64) * ((planner.grid().rows() + 63) / 64));
   std::printf("%-14s %10s %10s\n", "phase", "min ms", "median ms");
   const char* names[] = {"configure", "setObstacles", "plan", "end to end"};
   const std::vector<double>* v[] = {&t_cfg, &t_obs, &t_plan, &t_all};
