@@ -112,4 +112,65 @@ TEST(CSpace, ClearanceActsLikeLargerObstacles) {
   EXPECT_EQ(m.false_free + m.false_blocked, 0) << m.first;
 }
 
+
+// The blocked q2 set of one column within the joint range, as merged intervals.
+std::vector<std::pair<double, double>> withinRange(sp::detail::SpanList spans, bool all, const sp::JointRange& r) {
+  if (all) return {{r.lower, r.upper}};
+  spans.normalize();
+  std::vector<std::pair<double, double>> out;
+  for (int i = 0; i < spans.n; ++i) {
+    const double lo = std::max(spans.v[i].lo, r.lower), hi = std::min(spans.v[i].hi, r.upper);
+    if (hi > lo) out.emplace_back(lo, hi);
+  }
+  return out;
+}
+
+TEST(CSpace, HullColumnsEqualTheGapTest) {
+  // Columns without a tangency are settled as the hull of their edge arcs; every column of
+  // random arms and circles (coarse and fine steps, circles near the base and near the elbow
+  // circle, where the arcs turn fastest) must give the same blocked q2 set as the general gap
+  // test, to the last bit.
+  std::mt19937 rng(testSeed(20261214));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  long hull = 0, columns = 0;
+  for (int t = 0; t < 400; ++t) {
+    sp::Robot robot;
+    robot.link_length = {0.1 + 0.5 * u(rng), 0.05 + 0.5 * u(rng)};
+    robot.link_radius = {t % 3 == 0 ? 0.0 : 0.03 * u(rng), t % 2 == 0 ? 0.0 : 0.03 * u(rng)};
+    const double steps[] = {0.5, 1.0, 3.0, 6.0, 12.0, 20.0};
+    const double step = sp::degToRad(steps[t % 6]);
+    const int n1 = 2 + static_cast<int>(rng() % static_cast<unsigned>(sp::kTwoPi / step - 1));
+    const int n2 = 2 + static_cast<int>(rng() % static_cast<unsigned>(sp::kTwoPi / step - 1));
+    robot.limits[0] = sp::JointRange{-0.5 * n1 * step, 0.5 * n1 * step};
+    robot.limits[1] = sp::JointRange{-step * std::floor(n2 * u(rng)), 0.0};
+    robot.limits[1].upper = robot.limits[1].lower + n2 * step;
+    sp::GridGeometry grid;
+    ASSERT_EQ(sp::GridGeometry::make(sp::GridSpec::fromRobot(robot, step), &grid), sp::Status::kOk);
+    const double l1 = robot.link_length[0];
+    // Centre distance: anywhere, or within a few radii of the elbow circle.
+    const double d = t % 4 == 0 ? l1 + (u(rng) - 0.5) * 0.05 : robot.reach() * (0.02 + 1.1 * u(rng));
+    const double a = sp::kTwoPi * u(rng);
+    const sp::CircleObstacle c{d * std::cos(a), d * std::sin(a), (t % 5 == 0 ? 0.002 : 0.12) * u(rng)};
+    const double clearance = t % 7 == 0 ? 0.01 : 0.0;
+    const sp::detail::CircleGeometry g = sp::detail::makeCircleGeometry(robot, c, clearance, 1e-10);
+    sp::detail::ColumnRasterizer fast(robot, g, grid, sp::CellMode::kConservative, sp::kBothLinks, true);
+    sp::detail::ColumnRasterizer general(robot, g, grid, sp::CellMode::kConservative, sp::kBothLinks, false);
+    for (int col = 0; col < grid.cols(); ++col) {
+      sp::detail::SpanList sf, sg;
+      bool af = false, ag = false;
+      fast.spans(col, &af, &sf);
+      general.spans(col, &ag, &sg);
+      ++columns;
+      // The same doubles: a hull column's ends are its edge spans' own values.
+      ASSERT_EQ(withinRange(sf, af, robot.limits[1]), withinRange(sg, ag, robot.limits[1]))
+          << "map " << t << " column " << col << " of " << grid.cols() << ", step " << steps[t % 6] << " deg";
+    }
+    hull += fast.hullColumnCount();
+    EXPECT_EQ(general.hullColumnCount(), 0);
+  }
+  // The shortcut must actually be exercised: most columns in reach of a circle are hull columns.
+  EXPECT_GT(hull, columns / 10) << hull << " hull columns of " << columns;
+  RecordProperty("hull_columns", static_cast<int>(hull));
+}
+
 }  // namespace

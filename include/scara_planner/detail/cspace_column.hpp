@@ -9,6 +9,9 @@
 // |centre| -- which happens at closed-form q2 values (tip at distance d +- rho, or the
 // forearm's line at distance d +- rho from the base). Between consecutive breakpoints P is
 // constant, so one exact arc-to-segment distance per uncovered gap decides it.
+// Most columns need none of that: when no tangency of type (ii) has its q1 in the column (for
+// any q2, in the range or not), the ends of the fixed-q1 arc move monotonically across the
+// column, so P is the hull of the two edge arcs (ColumnRasterizer::hullColumn).
 #pragma once
 
 #include <algorithm>
@@ -87,12 +90,27 @@ struct CircleGeometry {
   int n_critical = 0;
   double critical_q2[kMaxCritical];  ///< q2 breakpoints of type (ii), within the q2 range
   double critical_q1[kMaxCritical];  ///< the q1 of each tangency, wrapped into [q1 lower, +2 pi)
+  /// The q1 of every tangency of type (ii) whatever its q2 (also those outside the q2 range),
+  /// wrapped like critical_q1: a column holding none of them is a hull column.
+  static constexpr int kMaxTangencyQ1 = 32;
+  int n_tangency_q1 = 0;
+  double tangency_q1[kMaxTangencyQ1];
 };
+
+/// Is x, x + 2 pi or x - 2 pi within [a - slack, b + slack]?
+inline bool withinColumn(double x, double a, double b, double slack) {
+  return (x >= a - slack && x <= b + slack) || (x + kTwoPi >= a - slack && x + kTwoPi <= b + slack) ||
+         (x - kTwoPi >= a - slack && x - kTwoPi <= b + slack);
+}
 
 /// Copies x + 2*pi*k for every k that lands in [lo, hi] (with slack) into the critical list.
 inline void addCritical(CircleGeometry* g, double q2, double q1, const JointRange& r2, double q1_lower) {
   const double slack = 1e-9;
   q1 = q1_lower + wrapTwoPi(q1 - q1_lower);
+  // More tangencies than the list holds can only come from a change elsewhere; then no column
+  // is taken for a hull column (see ColumnRasterizer::hullColumn).
+  if (g->n_tangency_q1 < CircleGeometry::kMaxTangencyQ1) g->tangency_q1[g->n_tangency_q1] = q1;
+  ++g->n_tangency_q1;
   const double k0 = std::ceil((r2.lower - slack - q2) / kTwoPi);
   for (double k = k0;; k += 1.0) {
     const double v = q2 + k * kTwoPi;
@@ -166,6 +184,11 @@ struct EdgeSpans {
   double sin_q1 = 0.0;
   bool all = false;  ///< every q2 collides (the elbow is inside the circle)
   SpanList spans;    ///< open q2 intervals, clipped near the q2 range
+  /// The colliding set as one arc of q2 directions, when it is neither empty nor full:
+  /// (m - half, m + half) modulo 2 pi, the centre unwrapped; `reach` is the elbow-to-centre
+  /// distance.
+  bool arc = false;
+  double m = 0.0, half = 0.0, reach = 0.0;
 };
 
 /// Computes the forearm's colliding q2 intervals at fixed q1 (closed form: the forearm pivots at
@@ -175,17 +198,23 @@ inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q
   out->cos_q1 = std::cos(q1);
   out->sin_q1 = std::sin(q1);
   out->all = false;
+  out->arc = false;
   out->spans.n = 0;
   const double vx = g.d * g.cos_phi - l1 * out->cos_q1;
   const double vy = g.d * g.sin_phi - l1 * out->sin_q1;
-  const Arc arc = sweptSegmentArc(std::hypot(vx, vy), std::atan2(vy, vx), robot.link_length[1], g.rho2);
+  const double reach = std::hypot(vx, vy);
+  const Arc arc = sweptSegmentArc(reach, std::atan2(vy, vx), robot.link_length[1], g.rho2);
   if (arc.empty()) return;
   if (arc.full()) {
     out->all = true;
     return;
   }
+  out->arc = true;
+  out->m = arc.centre - q1;
+  out->half = arc.half;
+  out->reach = reach;
   const JointRange& r = robot.limits[1];
-  const double m = arc.centre - q1;
+  const double m = out->m;
   const double k0 = std::ceil((r.lower - (m + arc.half)) / kTwoPi);
   for (double k = k0;; k += 1.0) {
     const double lo = m - arc.half + k * kTwoPi;
@@ -198,9 +227,14 @@ inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q
 /// the fixed-q1 sets at shared column edges are computed once.
 class ColumnRasterizer {
  public:
+  /// hull_columns = false sends every column through the gap test (projectColumn), which
+  /// tests compare the shortcut against.
   ColumnRasterizer(const Robot& robot, const CircleGeometry& g, const GridGeometry& grid, CellMode mode,
-                   unsigned links)
-      : robot_(robot), g_(g), grid_(grid), mode_(mode), links_(links) {}
+                   unsigned links, bool hull_columns = true)
+      : robot_(robot), g_(g), grid_(grid), mode_(mode), links_(links), hull_columns_(hull_columns) {}
+
+  /// Columns settled as hull columns so far.
+  int hullColumnCount() const { return hull_count_; }
 
   /// *all = every row blocked; else the open q2 spans of blocked configurations.
   void spans(int col, bool* all, SpanList* out) {
@@ -224,6 +258,10 @@ class ColumnRasterizer {
     const EdgeSpans& left = edge(col);
     const EdgeSpans& right = edge(col + 1);
     if (left.all || right.all) { *all = true; return; }
+    if (hull_columns_ && hullColumn(a, b, left, right, all, out)) {
+      ++hull_count_;
+      return;
+    }
     projectColumn(a, b, left, right, out);
   }
 
@@ -236,6 +274,54 @@ class ColumnRasterizer {
     forearmSpansAt(robot_, g_, grid_.edge(0, i), &cache_[slot]);
     cache_index_[slot] = i;
     return cache_[slot];
+  }
+
+  /// The projection P when the column holds no tangency of type (ii) at any q2. Then the
+  /// fixed-q1 arc (L(q1), U(q1)) is nonempty and not full over all of [a, b] (both edges in the
+  /// open reach arc, the column clear of elbow_inside), L and U are continuous, and an interior
+  /// extremum of either would be such a tangency; so both are monotone and P is the hull
+  /// (min(L(a), L(b)), max(U(a), U(b))), an interval since the arcs move continuously. The two
+  /// edge arcs' centres are matched by the nearest 2 pi branch, which is the continuous one:
+  /// the elbow moves l1 (b - a), so the centre's direction seen from it turns by at most
+  /// l1 (b - a) / (least elbow-to-centre distance), and m = direction - q1 by b - a more; the
+  /// column is taken only when that is below pi / 2. The spans' ends are the edge spans' own
+  /// values, so the cells equal projectColumn()'s. Returns false, writing nothing, otherwise.
+  bool hullColumn(double a, double b, const EdgeSpans& left, const EdgeSpans& right, bool* all,
+                  SpanList* out) const {
+    if (!left.arc || !right.arc || g_.n_tangency_q1 > CircleGeometry::kMaxTangencyQ1) return false;
+    if (!arcContains(g_.forearm_reach, a) || !arcContains(g_.forearm_reach, b)) return false;
+    constexpr double kSlack = 1e-9;  // as for critical_q1 in projectColumn()
+    for (int i = 0; i < g_.n_tangency_q1; ++i)
+      if (withinColumn(g_.tangency_q1[i], a, b, kSlack)) return false;
+    const double w = b - a;
+    const double l1w = robot_.link_length[0] * w;
+    // |centre - elbow(q1)| >= reach(a) - l1 (q1 - a) and >= reach(b) - l1 (b - q1).
+    const double nearest = 0.5 * (left.reach + right.reach - l1w);
+    if (!(nearest > 0.0) || !(w + l1w / nearest < 0.5 * kPi)) return false;
+    const double j = std::nearbyint((left.m - right.m) / kTwoPi);  // right's branch next to left's
+    const double rm = right.m + j * kTwoPi;
+    const bool lo_left = left.m - left.half <= rm - right.half;
+    const bool hi_left = left.m + left.half >= rm + right.half;
+    const double lo_m = lo_left ? left.m : rm, lo_half = lo_left ? left.half : right.half;
+    const double hi_m = hi_left ? left.m : rm, hi_half = hi_left ? left.half : right.half;
+    if ((hi_m + hi_half) - (lo_m - lo_half) >= kTwoPi) {
+      *all = true;
+      return true;
+    }
+    // Copy n of the hull, written with the edge's own expression for its copy (the span list
+    // of that edge holds the same doubles): lo = (m - half) + k 2 pi, hi = lo' + 2 half'.
+    const double lo_base = lo_left ? left.m - left.half : right.m - right.half;
+    const double hi_base = hi_left ? left.m - left.half : right.m - right.half;
+    const double lo_k = lo_left ? 0.0 : j, hi_k = hi_left ? 0.0 : j;
+    const JointRange& r = robot_.limits[1];
+    const double n0 = std::ceil((r.lower - (hi_m + hi_half)) / kTwoPi) - 1.0;
+    for (double n = n0;; n += 1.0) {
+      const double lo = lo_base + (lo_k + n) * kTwoPi;
+      if (lo >= r.upper) break;
+      const double hi = (hi_base + (hi_k + n) * kTwoPi) + 2.0 * hi_half;
+      out->add(std::max(lo, r.lower - 1.0), std::min(hi, r.upper + 1.0));
+    }
+    return true;
   }
 
   /// Projection onto q2 of the forearm's colliding set over the closed column [a, b].
@@ -254,12 +340,9 @@ class ColumnRasterizer {
     // Candidates are wrapped into [q1 lower, q1 lower + 2 pi), which holds [a, b] but for the
     // last column's upper edge of a full-turn joint: test x and x + 2 pi.
     constexpr double kSlack = 1e-9;
-    for (int i = 0; i < g_.n_critical; ++i) {
-      const double x = g_.critical_q1[i];
-      if ((x >= a - kSlack && x <= b + kSlack) || (x + kTwoPi >= a - kSlack && x + kTwoPi <= b + kSlack) ||
-          (x - kTwoPi >= a - kSlack && x - kTwoPi <= b + kSlack))
+    for (int i = 0; i < g_.n_critical; ++i)
+      if (withinColumn(g_.critical_q1[i], a, b, kSlack))
         brk[nb++] = std::max(r2.lower, std::min(r2.upper, g_.critical_q2[i]));
-    }
     std::sort(brk, brk + nb);
 
     // Seen from the arm's own frame the centre sweeps the arc psi in [phi - b, phi - a]; its end
@@ -313,6 +396,8 @@ class ColumnRasterizer {
   const GridGeometry& grid_;
   CellMode mode_;
   unsigned links_;
+  bool hull_columns_;
+  int hull_count_ = 0;
   EdgeSpans cache_[2];
   int cache_index_[2] = {-1, -1};
 };
