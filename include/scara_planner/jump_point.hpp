@@ -131,9 +131,22 @@ class GuardedBits {
     const int nc = cols_ - c0 < 64 ? cols_ - c0 : 64;
     const std::uint64_t row_mask = lowBits(nr);
     std::uint64_t block[64];
-    for (int c = 0; c < 64; ++c) block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
-    transpose64(block);
-    for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), block[r], nc);
+    std::uint64_t any = 0, every = row_mask;
+    for (int c = 0; c < 64; ++c) {
+      block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
+      if (c < nc) {
+        any |= block[c];
+        every &= block[c];
+      }
+    }
+    if (any == 0 || every == row_mask) {
+      // All free or all blocked (most blocks a search reaches): every row is the same.
+      const std::uint64_t v = any == 0 ? 0 : ~0ull;
+      for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), v, nc);
+    } else {
+      transpose64(block);
+      for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), block[r], nc);
+    }
     filled_[id >> 6] |= 1ull << (id & 63);
   }
 
@@ -152,6 +165,42 @@ class GuardedBits {
 struct GuardedPos {
   std::int64_t col_major, row_major;
   int col, row;
+};
+
+/// Bits s .. s + 63 of the 128-bit value hi:lo (s in 0 .. 64).
+inline std::uint64_t funnel(std::uint64_t lo, std::uint64_t hi, int s) {
+#if defined(__SIZEOF_INT128__)
+  __extension__ typedef unsigned __int128 U128;  // __extension__: no -Wpedantic warning
+  return static_cast<std::uint64_t>(((static_cast<U128>(hi) << 64) | lo) >> s);
+#else
+  return s == 0 ? lo : (s == 64 ? hi : (lo >> s) | (hi << (64 - s)));
+#endif
+}
+
+/// A 64-bit window of a bit array and the one a bit above it, from the two words holding
+/// both; up() and down() move both 64 bits with one new word.
+struct LineWords {
+  const std::uint64_t* w = nullptr;
+  std::int64_t k = 0;  // the lower word
+  int s = 0;           // the window's offset in it
+  std::uint64_t lo = 0, hi = 0;
+  void set(const std::uint64_t* words, std::int64_t bit) {
+    w = words;
+    k = bit >> 6;
+    s = static_cast<int>(bit & 63);
+    lo = w[k];
+    hi = w[k + 1];
+  }
+  /// Bits bit + extra .. bit + extra + 63 (extra 0 or 1).
+  std::uint64_t bits(int extra) const { return funnel(lo, hi, s + extra); }
+  void up() {
+    lo = hi;
+    hi = w[++k + 1];
+  }
+  void down() {
+    hi = lo;
+    lo = w[--k];
+  }
 };
 
 /// The jumps from one cell in one direction. Each returns the number of steps k >= 1 to the
@@ -176,25 +225,35 @@ class Jumper {
   /// A straight run towards higher indices of a copy, 64 cells per step, from bit i (cell
   /// (line, minor) of that copy). A cell is a jump point when it is the goal or has a forced
   /// neighbour: a blocked cell beside it (in the adjacent line) whose next cell along the run
-  /// is free. kRows: the row-major copy, whose blocks are filled on the way.
+  /// is free. kRows: the row-major copy, whose blocks are filled on the way (so its words are
+  /// read afresh after each fill); the column-major copy is complete, and each window reads one
+  /// new word per line.
   template <bool kRows>
   std::uint32_t forward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned, int line,
                         int minor) const {
     const std::int64_t s = b.stride;
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
     int m = minor + 1;       // its minor coordinate
+    LineWords c, l, r;       // the run's line and the two beside it, windows at j, j - s, j + s
     for (std::uint32_t k0 = 1;; j += 64, k0 += 64, m += 64) {
-      if (kRows) b_->ensureRows(line - 1, line + 1, m, m + 64);
-      const std::uint64_t c = b.load(j);
-      const std::uint64_t l = b.load(j - s), l1 = b.load(j - s + 1);
-      const std::uint64_t r = b.load(j + s), r1 = b.load(j + s + 1);
-      std::uint64_t ev = c | (l & ~l1) | (r & ~r1);
+      if (kRows || k0 == 1) {
+        if (kRows) b_->ensureRows(line - 1, line + 1, m, m + 64);
+        c.set(b.w, j);
+        l.set(b.w, j - s);
+        r.set(b.w, j + s);
+      } else {
+        c.up();
+        l.up();
+        r.up();
+      }
+      const std::uint64_t cv = c.bits(0);
+      std::uint64_t ev = cv | (l.bits(0) & ~l.bits(1)) | (r.bits(0) & ~r.bits(1));
       const std::int64_t dg = goal - j;
       if (dg >= 0 && dg < 64) ev |= 1ull << dg;
       if (ev != 0) {
         const int t = __builtin_ctzll(ev);
         *scanned += static_cast<std::size_t>(k0) + static_cast<std::size_t>(t);
-        return ((c >> t) & 1u) ? 0 : k0 + static_cast<std::uint32_t>(t);
+        return ((cv >> t) & 1u) ? 0 : k0 + static_cast<std::uint32_t>(t);
       }
     }
   }
@@ -205,20 +264,30 @@ class Jumper {
     const std::int64_t s = b.stride;
     std::int64_t j = i - 1;
     int m = minor - 1;
+    // Windows at lo = j - 63: the run's line at lo, the lines beside it one bit lower
+    // (lo - s - 1, lo + s - 1), so that bits(1) is the cell beside and bits(0) the one before it.
+    LineWords c, l, r;
     for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
-      if (kRows) b_->ensureRows(line - 1, line + 1, m - 64, m);
       const std::int64_t lo = j - 63;
-      const std::uint64_t c = b.load(lo);
-      const std::uint64_t l = b.load(lo - s), l1 = b.load(lo - s - 1);
-      const std::uint64_t r = b.load(lo + s), r1 = b.load(lo + s - 1);
-      std::uint64_t ev = c | (l & ~l1) | (r & ~r1);
+      if (kRows || k0 == 1) {
+        if (kRows) b_->ensureRows(line - 1, line + 1, m - 64, m);
+        c.set(b.w, lo);
+        l.set(b.w, lo - s - 1);
+        r.set(b.w, lo + s - 1);
+      } else {
+        c.down();
+        l.down();
+        r.down();
+      }
+      const std::uint64_t cv = c.bits(0);
+      std::uint64_t ev = cv | (l.bits(1) & ~l.bits(0)) | (r.bits(1) & ~r.bits(0));
       const std::int64_t dg = j - goal;
       if (dg >= 0 && dg < 64) ev |= 1ull << (63 - dg);
       if (ev != 0) {
         const int t = 63 - __builtin_clzll(ev);
         const std::uint32_t k = k0 + static_cast<std::uint32_t>(63 - t);
         *scanned += k;
-        return ((c >> t) & 1u) ? 0 : k;
+        return ((cv >> t) & 1u) ? 0 : k;
       }
     }
   }
