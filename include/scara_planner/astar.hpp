@@ -81,23 +81,25 @@ namespace detail {
 template <typename Ws>
 class OpenList;
 
-/// One bit per 64 x 64 block of the row-major copy (filled or not).
+/// One bit per 64 x 64 block of the row-major copy (filled by this search or not).
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
   return (((cols + 63) / 64) * ((rows + 63) / 64) + 63) / 64;
 }
 /// What GuardedBits needs when the caller has the column-major copy: the row-major copy and
-/// the block bits.
+/// three bits per block (filled; cells possibly not all free; cells all blocked).
 constexpr std::size_t guardedRowWords(std::size_t cols, std::size_t rows) {
-  return guardedWords(cols, rows) + filledBlockWords(cols, rows);
+  return guardedWords(cols, rows) + 3 * filledBlockWords(cols, rows);
 }
 /// Everything GuardedBits needs with its own column-major copy (after the above).
 constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
   return guardedRowWords(cols, rows) + guardedWords(cols, rows);
 }
 /// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
-/// (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1 bits.
+/// (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1, three bits each.
 constexpr std::size_t guardedCapacity(std::size_t max_cells) {
-  return max_cells == 0 ? 0 : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) + (max_cells / 4096 + max_cells / 32 + 64) / 64 + 1;
+  return max_cells == 0 ? 0
+                        : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) +
+                              3 * ((max_cells / 4096 + max_cells / 32 + 64) / 64 + 1);
 }
 }  // namespace detail
 
@@ -136,6 +138,7 @@ class SearchWorkspace {
       guarded_reserved_ = words;
       guarded_defined_ = 0;
       guarded_from_ = nullptr;
+      row_words_zero_ = true;  // defineGuarded() zeroes it before the search uses it
     }
     return Status::kOk;
   }
@@ -223,6 +226,10 @@ class SearchWorkspace {
   const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
   std::uint64_t guarded_revision_ = 0;
   int guarded_cols_ = 0, guarded_rows_ = 0;
+  // What the row-major words hold, whatever was built since: all zero (fresh), or blocks of a
+  // row_cols_ x row_rows_ grid as its block bits describe them.
+  bool row_words_zero_ = true;
+  int row_cols_ = 0, row_rows_ = 0;
   std::uint32_t head_[65];  // bucket b's first node, valid where its bit is set
   double move_cost_[8] = {};
   SearchAlgorithm last_ = SearchAlgorithm::kAStar;

@@ -79,15 +79,20 @@ class GuardedBits {
       : src_(src), own_col_(by_col == nullptr), cols_(cols), rows_(rows), block_cols_((cols + 63) / 64) {
     per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     row_w_ = words;
+    block_words_ = filledBlockWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     filled_ = words + per_;
+    dirty_ = filled_ + block_words_;
+    ones_ = dirty_ + block_words_;
     col_w_ = words + guardedRowWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     by_col_ = BorderedBits{own_col_ ? col_w_ : by_col, static_cast<std::int64_t>(rows) + 2};
     by_row_ = BorderedBits{row_w_, static_cast<std::int64_t>(cols) + 2};
   }
 
   /// Copies the C-space column-major (unless the caller's copy is used), sets the row-major
-  /// border and marks every row-major block unfilled.
-  void build() {
+  /// border and marks every row-major block unfilled. row_words_known: the row-major words
+  /// hold what the block bits say (zero since allocation, or left by an earlier GuardedBits
+  /// over the same words and grid size); otherwise every block is taken to hold anything.
+  void build(bool row_words_known) {
     const std::int64_t n1 = cols_, n2 = rows_;
     if (own_col_) {
       const std::int64_t src_words = (n1 * n2 + 63) / 64;
@@ -96,8 +101,11 @@ class GuardedBits {
         copyBits(col_w_, by_col_.at(static_cast<int>(col), 0), src_, src_words, col * n2, n2);
     }
     setBorder(row_w_, per_, n2, n1);
-    std::memset(filled_, 0, filledBlockWords(static_cast<std::size_t>(cols_), static_cast<std::size_t>(rows_)) *
-                                sizeof(std::uint64_t));
+    std::memset(filled_, 0, block_words_ * sizeof(std::uint64_t));
+    if (!row_words_known) {
+      std::memset(dirty_, 0xFF, block_words_ * sizeof(std::uint64_t));
+      std::memset(ones_, 0, block_words_ * sizeof(std::uint64_t));
+    }
   }
 
   /// Fills the row-major blocks holding rows [row_lo, row_hi] x columns [col_lo, col_hi]
@@ -139,21 +147,37 @@ class GuardedBits {
         every &= block[c];
       }
     }
+    const std::int64_t w = id >> 6;
+    const std::uint64_t bit = 1ull << (id & 63);
     if (any == 0 || every == row_mask) {
-      // All free or all blocked (most blocks a search reaches): every row is the same.
-      const std::uint64_t v = any == 0 ? 0 : ~0ull;
-      for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), v, nc);
+      // All free or all blocked (most blocks a search reaches): every row is the same, and
+      // nothing needs writing when the block already holds it (from a search before).
+      const bool blocked = any != 0;
+      const bool holds = blocked ? (ones_[w] & bit) != 0 : (dirty_[w] & bit) == 0;
+      if (!holds) {
+        const std::uint64_t v = blocked ? ~0ull : 0;
+        for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), v, nc);
+        dirty_[w] = blocked ? dirty_[w] | bit : dirty_[w] & ~bit;
+        ones_[w] = blocked ? ones_[w] | bit : ones_[w] & ~bit;
+      }
     } else {
       transpose64(block);
       for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), block[r], nc);
+      dirty_[w] |= bit;
+      ones_[w] &= ~bit;
     }
-    filled_[id >> 6] |= 1ull << (id & 63);
+    filled_[w] |= bit;
   }
 
   BorderedBits by_col_, by_row_;
   std::uint64_t* col_w_ = nullptr;   // the own column-major copy (unused with the caller's)
   std::uint64_t* row_w_ = nullptr;   // the row-major copy
-  std::uint64_t* filled_ = nullptr;  // one bit per row-major block: filled
+  // One bit per row-major block each: filled for this search; its cells may not all be free
+  // (clear: they are, whether filled or not); its cells are all blocked.
+  std::uint64_t* filled_ = nullptr;
+  std::uint64_t* dirty_ = nullptr;
+  std::uint64_t* ones_ = nullptr;
+  std::size_t block_words_ = 0;  // words of each of the three
   const std::uint64_t* src_;
   std::size_t per_ = 0;  // words of one copy
   bool own_col_;
@@ -400,7 +424,10 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
       bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
-    bits.build();
+    bits.build(ws->row_words_zero_ || (ws->row_cols_ == n1 && ws->row_rows_ == n2));
+    ws->row_words_zero_ = false;
+    ws->row_cols_ = n1;
+    ws->row_rows_ = n2;
     ws->guarded_from_ = blocked_bits;
     ws->guarded_by_col_ = bordered_by_col;
     ws->guarded_revision_ = bits_revision;

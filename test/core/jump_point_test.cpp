@@ -175,11 +175,12 @@ TEST(JumpPoint, ReusedCopiesFillTheRowBlocksLaterSearchesNeed) {
   // With an unchanged revision the copies are taken up again, row-major blocks included: each
   // search fills only the 64 x 64 blocks its runs along q1 cross, and a later search between
   // other cells must fill the ones it needs. Grids of many blocks, sparse discs, many searches
-  // on the same bits, each checked against plain A*.
+  // on the same bits, each checked against plain A*. The sizes share one workspace, the last
+  // returning to the first: its row-major words then hold another grid's blocks.
   std::mt19937 rng(11);
   sp::SearchWorkspace<> jps_ws, astar_ws;
   std::uint64_t revision = 1;
-  for (auto [cols, rows] : {std::pair<int, int>{300, 200}, {129, 257}, {400, 65}}) {
+  for (auto [cols, rows] : {std::pair<int, int>{300, 200}, {129, 257}, {400, 65}, {300, 200}}) {
     BitGrid g(cols, rows);
     for (int k = 0; k < 12; ++k) {
       const double cx = static_cast<double>(rng() % static_cast<unsigned>(cols));
@@ -339,26 +340,44 @@ TEST(JumpPoint, TransposeIsABitMatrixTranspose) {
 }
 
 TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
+  // Each size is built several times over the same words, as a reused workspace does: fresh
+  // (zeroed) words, then C-spaces whose blocks are partly all free, all blocked or mixed (a
+  // block that already holds its content is not rewritten), then words of unknown content.
   std::mt19937 rng(5);
   for (auto [cols, rows] : {std::pair<int, int>{1, 1}, {3, 130}, {130, 3}, {64, 64}, {65, 63}, {200, 129}}) {
-    BitGrid g(cols, rows);
-    for (int k = 0; k < cols * rows / 3; ++k) g.block(static_cast<int>(rng() % cols), static_cast<int>(rng() % rows));
     std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
-    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
-    b.build();
-    // The row-major blocks are filled on demand: fill them in a random order, a few cells'
-    // worth at a time, as scans would.
-    for (int k = 0; k < 40; ++k) {
-      const int c = static_cast<int>(rng() % (cols + 2)) - 1, r = static_cast<int>(rng() % (rows + 2)) - 1;
-      b.ensureRows(r - 1, r + 1, c, c + 64);
-    }
-    b.ensureAllRows();
-    for (int c = -1; c <= cols; ++c) {
-      for (int r = -1; r <= rows; ++r) {
-        const bool inside = c >= 0 && c < cols && r >= 0 && r < rows;
-        const bool want = !inside || g.blocked(g.geometry.index(sp::Cell{c, r}));
-        ASSERT_EQ(b.byCol().bit(b.at(c, r)), want) << cols << "x" << rows << " (" << c << "," << r << ")";
-        ASSERT_EQ(b.byRow().bit(b.atByRow(c, r)), want) << cols << "x" << rows << " (" << c << "," << r << ")";
+    for (int round = 0; round < 6; ++round) {
+      BitGrid g(cols, rows);
+      // Rounds 1-5: each 64 x 64 block all free, all blocked or a third blocked.
+      for (int c = 0; c < cols; ++c) {
+        for (int r = 0; r < rows; ++r) {
+          const unsigned kind = (static_cast<unsigned>(c / 64) * 7u + static_cast<unsigned>(r / 64) * 13u +
+                                 static_cast<unsigned>(round) * 5u) % 3u;
+          const bool blocked = round == 0 ? rng() % 3 == 0 : (kind == 1 || (kind == 2 && rng() % 3 == 0));
+          if (blocked) g.block(c, r);
+        }
+      }
+      const bool known = round != 5;
+      if (!known)
+        for (std::uint64_t& w : words) w = (static_cast<std::uint64_t>(rng()) << 32) ^ rng();
+      sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
+      b.build(known);
+      // The row-major blocks are filled on demand: fill them in a random order, a few cells'
+      // worth at a time, as scans would.
+      for (int k = 0; k < 40; ++k) {
+        const int c = static_cast<int>(rng() % (cols + 2)) - 1, r = static_cast<int>(rng() % (rows + 2)) - 1;
+        b.ensureRows(r - 1, r + 1, c, c + 64);
+      }
+      b.ensureAllRows();
+      for (int c = -1; c <= cols; ++c) {
+        for (int r = -1; r <= rows; ++r) {
+          const bool inside = c >= 0 && c < cols && r >= 0 && r < rows;
+          const bool want = !inside || g.blocked(g.geometry.index(sp::Cell{c, r}));
+          ASSERT_EQ(b.byCol().bit(b.at(c, r)), want)
+              << cols << "x" << rows << " round " << round << " (" << c << "," << r << ")";
+          ASSERT_EQ(b.byRow().bit(b.atByRow(c, r)), want)
+              << cols << "x" << rows << " round " << round << " (" << c << "," << r << ")";
+        }
       }
     }
   }
