@@ -124,6 +124,21 @@ class GuardedBits {
   }
   /// Fills every row-major block.
   void ensureAllRows() { ensureRows(0, rows_ - 1, 0, cols_ - 1); }
+  /// The 64-row bands holding rows row - 1 .. row + 1 (clamped to the grid), for ensureColumn().
+  void bandsAround(int row, int* band_lo, int* band_hi) const {
+    *band_lo = (row - 1 < 0 ? 0 : row - 1) >> 6;
+    *band_hi = (row + 1 >= rows_ ? rows_ - 1 : row + 1) >> 6;
+  }
+  /// Fills the blocks of bands [band_lo, band_hi] that hold column col (clamped to the grid):
+  /// what a run along q1 needs when its window moves on by 64 columns.
+  void ensureColumn(int band_lo, int band_hi, int col) {
+    col = col < 0 ? 0 : (col >= cols_ ? cols_ - 1 : col);
+    const int bc = col >> 6;
+    for (int band = band_lo; band <= band_hi; ++band) {
+      const std::int64_t id = static_cast<std::int64_t>(band) * block_cols_ + bc;
+      if (!((filled_[id >> 6] >> (id & 63)) & 1u)) fillBlock(band, bc, id);
+    }
+  }
 
   const BorderedBits& byCol() const { return by_col_; }
   const BorderedBits& byRow() const { return by_row_; }
@@ -259,9 +274,18 @@ class Jumper {
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
     int m = minor + 1;       // its minor coordinate
     LineWords c, l, r;       // the run's line and the two beside it, windows at j, j - s, j + s
+    int band_lo = 0, band_hi = 0;
+    if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
     for (std::uint32_t k0 = 1;; j += 64, k0 += 64, m += 64) {
       if (kRows || k0 == 1) {
-        if (kRows) b_->ensureRows(line - 1, line + 1, m, m + 64);
+        // A window reads columns m .. m + 64; the one before read up to m, so after the first
+        // only the blocks holding column m + 64 can be new.
+        if (kRows) {
+          if (k0 == 1)
+            b_->ensureRows(line - 1, line + 1, m, m + 64);
+          else
+            b_->ensureColumn(band_lo, band_hi, m + 64);
+        }
         c.set(b.w, j);
         l.set(b.w, j - s);
         r.set(b.w, j + s);
@@ -291,10 +315,17 @@ class Jumper {
     // Windows at lo = j - 63: the run's line at lo, the lines beside it one bit lower
     // (lo - s - 1, lo + s - 1), so that bits(1) is the cell beside and bits(0) the one before it.
     LineWords c, l, r;
+    int band_lo = 0, band_hi = 0;
+    if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
     for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
       const std::int64_t lo = j - 63;
       if (kRows || k0 == 1) {
-        if (kRows) b_->ensureRows(line - 1, line + 1, m - 64, m);
+        if (kRows) {  // columns m - 64 .. m; after the first window only m - 64 can be new
+          if (k0 == 1)
+            b_->ensureRows(line - 1, line + 1, m - 64, m);
+          else
+            b_->ensureColumn(band_lo, band_hi, m - 64);
+        }
         c.set(b.w, lo);
         l.set(b.w, lo - s - 1);
         r.set(b.w, lo + s - 1);
