@@ -7,12 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "scara_planner/planner.hpp"
 #include "scenario.hpp"
 
 namespace scara_bench {
@@ -38,6 +41,25 @@ struct Problem {
 
 /// Every problem of the benchmark, in table order.
 std::vector<Problem> allProblems();
+
+/// The planner configuration every scara row uses: the problem's robot, step and clearance,
+/// the given cell mode, corner cutting, joint-distance costs, the default search.
+inline scara_planner::PlannerConfig configOf(const Scenario& s, scara_planner::CellMode mode) {
+  scara_planner::PlannerConfig cfg;
+  cfg.robot = s.robot;
+  cfg.step = s.step;
+  cfg.cspace.mode = mode;
+  cfg.cspace.clearance = s.clearance;
+  cfg.search.corner_cutting = true;
+  cfg.cost = scara_planner::CostModel::kJointDistance;
+  return cfg;
+}
+
+/// Ends a child with status 3 and a message naming the problem.
+[[noreturn]] inline void die(const Problem& pr, const std::string& what) {
+  std::fprintf(stderr, "scara_bench: %s @ %g deg: %s\n", pr.name.c_str(), pr.step_deg, what.c_str());
+  std::exit(3);
+}
 
 /// Wall-clock milliseconds between two steady_clock points.
 using Clock = std::chrono::steady_clock;
@@ -128,5 +150,6 @@ Json runBoostChild(const Problem& pr, bool quick);
 Json runFloodChild(const Problem& pr, bool quick);
 Json runDijkstraChild(const Problem& pr, bool quick);
 Json runOmplChild(const Problem& pr, bool quick);
+Json runPairedChild(const Problem& pr, bool quick);
 
 }  // namespace scara_bench

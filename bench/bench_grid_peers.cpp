@@ -25,22 +25,6 @@ namespace {
 
 using namespace scara_planner;
 
-PlannerConfig configOf(const Scenario& s, CellMode mode) {
-  PlannerConfig cfg;
-  cfg.robot = s.robot;
-  cfg.step = s.step;
-  cfg.cspace.mode = mode;
-  cfg.cspace.clearance = s.clearance;
-  cfg.search.corner_cutting = true;
-  cfg.cost = CostModel::kJointDistance;
-  return cfg;
-}
-
-[[noreturn]] void die(const Problem& pr, const std::string& what) {
-  std::fprintf(stderr, "scara_bench: %s @ %g deg: %s\n", pr.name.c_str(), pr.step_deg, what.c_str());
-  std::exit(3);
-}
-
 /// The conservative C-space of a problem and the start/goal cells the planner picks; every grid
 /// peer searches this.
 struct SharedGrid {

@@ -89,6 +89,7 @@ int childMain(const std::string& peer, std::size_t index, bool quick) {
     else if (peer == "flood") rows = runFloodChild(pr, quick);
     else if (peer == "dijkstra") rows = runDijkstraChild(pr, quick);
     else if (peer == "ompl") rows = runOmplChild(pr, quick);
+    else if (peer == "paired") rows = runPairedChild(pr, quick);
     else return 2;
   }
   const std::string s = rows.dump();
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
     if (!o.only.empty() && pr.name != o.only) continue;
     std::vector<std::string> peers = {"scara", "scara_fresh", "boost", "dijkstra", "flood"};
     if (o.ompl && pr.run_ompl) peers.push_back("ompl");
+    if (o.ompl) peers.push_back("paired");
     for (const std::string& peer : peers) {
       std::fprintf(stderr, "[%6.1f s] %s @ %g deg: %s\n", msBetween(t_begin, Clock::now()) / 1000.0, pr.name.c_str(),
                    pr.step_deg, peer.c_str());
@@ -214,7 +216,10 @@ int main(int argc, char** argv) {
     const std::string k = keyOf(r);
     if (!groups.count(k)) order.push_back(k);
     groups[k][r["peer"].get<std::string>() + "/" + r["phase"].get<std::string>()] = &r;
-    if (r["peer"].get<std::string>().rfind("ompl", 0) == 0) ompl_by_problem[r["problem"].get<std::string>()].push_back(&r);
+    const std::string phase = r["phase"].get<std::string>();
+    const bool paired = phase.size() > 7 && phase.compare(phase.size() - 7, 7, "_paired") == 0;
+    if (r["peer"].get<std::string>().rfind("ompl", 0) == 0 && !paired)
+      ompl_by_problem[r["problem"].get<std::string>()].push_back(&r);
   }
 
   // Cost agreement and ratios.
@@ -298,17 +303,24 @@ int main(int argc, char** argv) {
     Json* e2e = find(g, "scara/end_to_end");
     if (!e2e) continue;
     const std::string problem = (*e2e)["problem"];
-    // The OMPL rows of this (problem, step), else the ones measured for the problem at its first step.
+    // The OMPL rows of this (problem, step); those it lacks from the problem's own OMPL child
+    // (run at its first step only when the start and goal do not depend on the step).
     Group og;
     for (auto& [pp, r] : g)
       if (pp.rfind("ompl", 0) == 0) og[pp] = r;
-    if (og.empty())
-      for (Json* r : ompl_by_problem[problem]) og[(*r)["peer"].get<std::string>() + "/" + (*r)["phase"].get<std::string>()] = r;
+    for (Json* r : ompl_by_problem[problem]) {
+      const std::string pp = (*r)["peer"].get<std::string>() + "/" + (*r)["phase"].get<std::string>();
+      if (!og.count(pp)) og[pp] = r;
+    }
     if (og.empty()) continue;
-    const double ours_ms = med(g, "scara/end_to_end");
-    const double rrtc = med(og, "ompl_rrtconnect/first_path");
-    verdict("time to a first path below RRTConnect's (ratio RRTConnect / ours)", k, rrtc / ours_ms, "x",
-            ours_ms < rrtc);
+    // Time to a first path: from the paired child (ours and RRTConnect alternating in one
+    // process, so that both see the same machine) when it ran, else from the separate children.
+    const bool paired = find(g, "scara/end_to_end_paired") && find(og, "ompl_rrtconnect/first_path_paired");
+    const double ours_ms = paired ? med(g, "scara/end_to_end_paired") : med(g, "scara/end_to_end");
+    const double rrtc = paired ? med(og, "ompl_rrtconnect/first_path_paired") : med(og, "ompl_rrtconnect/first_path");
+    verdict(std::string("time to a first path below RRTConnect's (ratio RRTConnect / ours") +
+                (paired ? ", paired)" : ")"),
+            k, rrtc / ours_ms, "x", ours_ms < rrtc);
     double ours_len = num((*e2e)["length_deg"]);
     std::string which = "grid path";
     if (Json* sh = find(g, "scara/shorten"); sh && (*sh)["status"] == "ok") {

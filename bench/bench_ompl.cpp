@@ -54,7 +54,84 @@ std::shared_ptr<og::SimpleSetup> makeSetup(const Scenario& s) {
   return ss;
 }
 
+/// One RRTConnect solve on a fresh setup: *ms the solve() time, *length_deg its path's length;
+/// false when it found no exact path within 10 s.
+bool rrtConnectOnce(const Scenario& s, double* ms, double* length_deg) {
+  auto ss = makeSetup(s);
+  ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+  ss->setup();
+  const auto t0 = Clock::now();
+  const ob::PlannerStatus st = ss->solve(10.0);
+  const auto t1 = Clock::now();
+  if (st != ob::PlannerStatus::EXACT_SOLUTION) return false;
+  *ms = msBetween(t0, t1);
+  *length_deg = radToDeg(ss->getSolutionPath().length());
+  return true;
+}
+
 }  // namespace
+
+Json runPairedChild(const Problem& pr, bool quick) {
+  // The time-to-first-path comparison, measured in one process: each round runs our end to
+  // end (configure + setObstacles + plan on a reused Planner) and one RRTConnect solve, in
+  // alternating order, so that both see the same machine; round 0 warms both up.
+  namespace sp = scara_planner;
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(54321);  // a different seed sequence from the ompl child's
+  const int rounds = quick ? 3 : 41;
+  const Scenario& s = pr.scenario;
+  const sp::PlannerConfig cfg = configOf(s, sp::CellMode::kConservative);
+  sp::Planner<> planner;
+  sp::PathResult<> res;
+  auto ours = [&]() {
+    const auto t0 = Clock::now();
+    const sp::Status a = planner.configure(cfg);
+    const sp::Status b = planner.setObstacles(s.obstacles.data(), s.obstacles.size());
+    const sp::Status c = planner.plan(s.start, *s.goal, &res);
+    const auto t1 = Clock::now();
+    if (a != sp::Status::kOk || b != sp::Status::kOk || c != sp::Status::kOk)
+      die(pr, std::string("planning failed: ") + sp::toKey(c));
+    return msBetween(t0, t1);
+  };
+  std::vector<double> ours_ms, rrtc_ms, rrtc_len;
+  int failures = 0;
+  for (int i = 0; i <= rounds; ++i) {
+    double o = 0.0, t = 0.0, len = 0.0;
+    bool solved;
+    if (i % 2 == 0) {
+      o = ours();
+      solved = rrtConnectOnce(s, &t, &len);
+    } else {
+      solved = rrtConnectOnce(s, &t, &len);
+      o = ours();
+    }
+    if (i == 0) continue;
+    ours_ms.push_back(o);
+    if (solved) {
+      rrtc_ms.push_back(t);
+      rrtc_len.push_back(len);
+    } else {
+      ++failures;
+    }
+  }
+  Json rows = Json::array();
+  Json r = makeRow(pr, "scara", "end_to_end_paired");
+  setTimes(&r, statsOf(ours_ms));
+  r["expanded"] = res.expanded;
+  r["cost_deg"] = radToDeg(res.cost);
+  r["length_deg"] = radToDeg(res.length);
+  r["cells"] = planner.grid().cellCount();
+  r["note"] = "as end_to_end, alternating with ompl_rrtconnect/first_path_paired in one process";
+  rows.push_back(r);
+  r = makeRow(pr, "ompl_rrtconnect", "first_path_paired");
+  setTimes(&r, statsOf(rrtc_ms));
+  r["length_deg"] = jnum(statsOf(rrtc_len).median);
+  r["status"] = failures ? "some_failed" : "ok";
+  r["note"] = "as first_path, alternating with scara/end_to_end_paired in one process; " + std::to_string(failures) +
+              " failures (10 s limit)";
+  rows.push_back(r);
+  return rows;
+}
 
 Json runOmplChild(const Problem& pr, bool quick) {
   Json rows = Json::array();

@@ -3,7 +3,8 @@
 
 Usage: bench/summary_tables.py [bench/results.json]
 One row per (problem, step): C-space, the default search (jump points) and plain A* against
-Boost.Graph and the flood fill, end to end, pipeline, memory, costs; then OMPL and the targets.
+Boost.Graph and the flood fill, end to end, pipeline, memory, costs; then OMPL, the paired
+time-to-first-path rounds (ours and RRTConnect alternating in one process) and the targets.
 """
 import json
 import sys
@@ -71,6 +72,20 @@ def main():
             f(c.get("length_deg"), "%.1f"), f(simp.get("length_deg"), "%.1f"), f(s01.get("length_deg"), "%.1f"),
             f(s1.get("length_deg"), "%.2f") +
             (" (%s-%s)" % (f(s1.get("length_min_deg"), "%.2f"), f(s1.get("length_max_deg"), "%.2f")) if s1 else "")))
+
+    paired = [key for key in order if groups[key].get("scara/end_to_end_paired")]
+    if paired:
+        print()
+        print("| problem @ step | ours end to end ms (median, min-max) | RRTConnect first path ms (median, min-max) | "
+              "RRTConnect / ours |")
+        print("|---|---|---|---:|")
+        for key in paired:
+            g = groups[key]
+            o, c = g["scara/end_to_end_paired"], g.get("ompl_rrtconnect/first_path_paired", {})
+            ratio = c["median_ms"] / o["median_ms"] if c.get("median_ms") and o.get("median_ms") else None
+            print("| %s @ %g | %s (%s-%s) | %s (%s-%s) | %s |" % (
+                key[0], key[1], f(o["median_ms"]), f(o.get("min_ms")), f(o.get("max_ms")), f(c.get("median_ms")),
+                f(c.get("min_ms")), f(c.get("max_ms")), f(ratio, "%.2f")))
 
     for r in rows:
         if r["peer"] == "ros":
