@@ -72,13 +72,15 @@ bool rrtConnectOnce(const Scenario& s, double* ms, double* length_deg) {
 }  // namespace
 
 Json runPairedChild(const Problem& pr, bool quick) {
-  // The time-to-first-path comparison, measured in one process: each round runs our end to
-  // end (configure + setObstacles + plan on a reused Planner) and one RRTConnect solve, in
-  // alternating order, so that both see the same machine; round 0 warms both up.
+  // The time-to-first-path comparison, measured in one process: alternating blocks of our end
+  // to end (configure + setObstacles + plan on a reused Planner) and of RRTConnect solves, each
+  // block one untimed run and then timed ones, so that both are timed warm, as in their own
+  // children, and both over the same stretch of time (the machine's speed drifts).
   namespace sp = scara_planner;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(54321);  // a different seed sequence from the ompl child's
-  const int rounds = quick ? 3 : 41;
+  const int blocks = quick ? 2 : 5;
+  const int per_block = quick ? 2 : 8;
   const Scenario& s = pr.scenario;
   const sp::PlannerConfig cfg = configOf(s, sp::CellMode::kConservative);
   sp::Planner<> planner;
@@ -95,23 +97,32 @@ Json runPairedChild(const Problem& pr, bool quick) {
   };
   std::vector<double> ours_ms, rrtc_ms, rrtc_len;
   int failures = 0;
-  for (int i = 0; i <= rounds; ++i) {
-    double o = 0.0, t = 0.0, len = 0.0;
-    bool solved;
-    if (i % 2 == 0) {
-      o = ours();
-      solved = rrtConnectOnce(s, &t, &len);
-    } else {
-      solved = rrtConnectOnce(s, &t, &len);
-      o = ours();
+  auto oursBlock = [&]() {
+    for (int i = 0; i <= per_block; ++i) {
+      const double ms = ours();
+      if (i > 0) ours_ms.push_back(ms);
     }
-    if (i == 0) continue;
-    ours_ms.push_back(o);
-    if (solved) {
-      rrtc_ms.push_back(t);
+  };
+  auto rrtcBlock = [&]() {
+    for (int i = 0; i <= per_block; ++i) {
+      double ms = 0.0, len = 0.0;
+      const bool solved = rrtConnectOnce(s, &ms, &len);
+      if (i == 0) continue;
+      if (!solved) {
+        ++failures;
+        continue;
+      }
+      rrtc_ms.push_back(ms);
       rrtc_len.push_back(len);
+    }
+  };
+  for (int b = 0; b < blocks; ++b) {
+    if (b % 2 == 0) {
+      oursBlock();
+      rrtcBlock();
     } else {
-      ++failures;
+      rrtcBlock();
+      oursBlock();
     }
   }
   Json rows = Json::array();
@@ -121,14 +132,14 @@ Json runPairedChild(const Problem& pr, bool quick) {
   r["cost_deg"] = radToDeg(res.cost);
   r["length_deg"] = radToDeg(res.length);
   r["cells"] = planner.grid().cellCount();
-  r["note"] = "as end_to_end, alternating with ompl_rrtconnect/first_path_paired in one process";
+  r["note"] = "as end_to_end, in blocks alternating with ompl_rrtconnect/first_path_paired in one process";
   rows.push_back(r);
   r = makeRow(pr, "ompl_rrtconnect", "first_path_paired");
   setTimes(&r, statsOf(rrtc_ms));
   r["length_deg"] = jnum(statsOf(rrtc_len).median);
   r["status"] = failures ? "some_failed" : "ok";
-  r["note"] = "as first_path, alternating with scara/end_to_end_paired in one process; " + std::to_string(failures) +
-              " failures (10 s limit)";
+  r["note"] = "as first_path, in blocks alternating with scara/end_to_end_paired in one process; " +
+              std::to_string(failures) + " failures (10 s limit)";
   rows.push_back(r);
   return rows;
 }
