@@ -284,7 +284,14 @@ class ObstacleMap {
   template <typename F>
   void runsOf(const detail::CircleGeometry& g, int first_col, int last_col, unsigned links, F&& f) const {
     const int n2 = grid_.rows();
-    const double lo = grid_.lower(1), step = grid_.step(1);
+    const double lo = grid_.lower(1), step = grid_.step(1), inv_step = 1.0 / step;
+    // (x - lo) / step by the reciprocal, which is within a few ulps of the quotient; where
+    // that is too near an integer or half-integer for floor and ceil to be sure of it (a row
+    // edge or centre), by the division itself, so that the rows are the division's.
+    auto rowCoordinate = [&](double x) {
+      const double t = (x - lo) * inv_step;
+      return std::fabs(2.0 * t - std::nearbyint(2.0 * t)) < 1e-6 ? (x - lo) / step : t;
+    };
     detail::ColumnRasterizer raster(robot_, g, grid_, options_.mode, links);
     detail::SpanList spans;
     for (int col = first_col; col <= last_col; ++col) {
@@ -296,8 +303,8 @@ class ObstacleMap {
       }
       spans.normalize();
       for (int i = 0; i < spans.n; ++i) {
-        const double u = (spans.v[i].lo - lo) / step;
-        const double v = (spans.v[i].hi - lo) / step;
+        const double u = rowCoordinate(spans.v[i].lo);
+        const double v = rowCoordinate(spans.v[i].hi);
         int first, last;
         if (options_.mode == CellMode::kConservative) {
           // Closed rows [j, j+1] meeting the open span (u, v).

@@ -34,6 +34,8 @@ enum LinkMask : std::uint8_t { kUpperArm = 1, kForearm = 2, kBothLinks = 3 };
 
 namespace detail {
 
+constexpr double kInvTwoPi = 1.0 / kTwoPi;
+
 /// An open interval (lo, hi) of q2.
 struct Span {
   double lo;
@@ -215,7 +217,10 @@ inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q
   out->reach = reach;
   const JointRange& r = robot.limits[1];
   const double m = out->m;
-  const double k0 = std::ceil((r.lower - (m + arc.half)) / kTwoPi);
+  // The first copy that reaches above r.lower, or the one before it (a multiplication, not a
+  // division, may round ceil() up by one; the one before lies below the range and blocks no
+  // row).
+  const double k0 = std::ceil((r.lower - (m + arc.half)) * kInvTwoPi) - 1.0;
   for (double k = k0;; k += 1.0) {
     const double lo = m - arc.half + k * kTwoPi;
     if (lo >= r.upper) break;
@@ -298,7 +303,8 @@ class ColumnRasterizer {
     // |centre - elbow(q1)| >= reach(a) - l1 (q1 - a) and >= reach(b) - l1 (b - q1).
     const double nearest = 0.5 * (left.reach + right.reach - l1w);
     if (!(nearest > 0.0) || !(w + l1w / nearest < 0.5 * kPi)) return false;
-    const double j = std::nearbyint((left.m - right.m) / kTwoPi);  // right's branch next to left's
+    // Right's branch next to left's: the quotient lies within 1/4 of an integer (see above).
+    const double j = std::nearbyint((left.m - right.m) * kInvTwoPi);
     const double rm = right.m + j * kTwoPi;
     const bool lo_left = left.m - left.half <= rm - right.half;
     const bool hi_left = left.m + left.half >= rm + right.half;
@@ -314,7 +320,7 @@ class ColumnRasterizer {
     const double hi_base = hi_left ? left.m - left.half : right.m - right.half;
     const double lo_k = lo_left ? 0.0 : j, hi_k = hi_left ? 0.0 : j;
     const JointRange& r = robot_.limits[1];
-    const double n0 = std::ceil((r.lower - (hi_m + hi_half)) / kTwoPi) - 1.0;
+    const double n0 = std::ceil((r.lower - (hi_m + hi_half)) * kInvTwoPi) - 1.0;  // as in forearmSpansAt()
     for (double n = n0;; n += 1.0) {
       const double lo = lo_base + (lo_k + n) * kTwoPi;
       if (lo >= r.upper) break;
