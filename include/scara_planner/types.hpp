@@ -86,7 +86,8 @@ inline bool isFinite(double v) { return std::isfinite(v); }
 
 /// Wraps an angle into [0, 2*pi).
 inline double wrapTwoPi(double a) {
-  double w = std::fmod(a, kTwoPi);
+  // fmod returns a itself when |a| < 2 pi: skip the call there (the common case).
+  double w = (a > -kTwoPi && a < kTwoPi) ? a : std::fmod(a, kTwoPi);
   if (w < 0.0) w += kTwoPi;
   if (w >= kTwoPi) w -= kTwoPi;
   return w;
