@@ -92,7 +92,9 @@ class GuardedBits {
   /// border and marks every row-major block unfilled. row_words_known: the row-major words
   /// hold what the block bits say (zero since allocation, or left by an earlier GuardedBits
   /// over the same words and grid size); otherwise every block is taken to hold anything.
-  void build(bool row_words_known) {
+  /// row_border_set: such an earlier GuardedBits set the row-major border (nothing else
+  /// writes it), so it is not set again.
+  void build(bool row_words_known, bool row_border_set) {
     const std::int64_t n1 = cols_, n2 = rows_;
     if (own_col_) {
       const std::int64_t src_words = (n1 * n2 + 63) / 64;
@@ -100,7 +102,7 @@ class GuardedBits {
       for (std::int64_t col = 0; col < n1; ++col)
         copyBits(col_w_, by_col_.at(static_cast<int>(col), 0), src_, src_words, col * n2, n2);
     }
-    setBorder(row_w_, per_, n2, n1);
+    if (!row_border_set) setBorder(row_w_, per_, n2, n1);
     std::memset(filled_, 0, block_words_ * sizeof(std::uint64_t));
     if (!row_words_known) {
       std::memset(dirty_, 0xFF, block_words_ * sizeof(std::uint64_t));
@@ -455,7 +457,8 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
       bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
-    bits.build(ws->row_words_zero_ || (ws->row_cols_ == n1 && ws->row_rows_ == n2));
+    const bool same_grid = !ws->row_words_zero_ && ws->row_cols_ == n1 && ws->row_rows_ == n2;
+    bits.build(ws->row_words_zero_ || same_grid, same_grid);
     ws->row_words_zero_ = false;
     ws->row_cols_ = n1;
     ws->row_rows_ = n2;

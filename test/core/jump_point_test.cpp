@@ -361,7 +361,7 @@ TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
       if (!known)
         for (std::uint64_t& w : words) w = (static_cast<std::uint64_t>(rng()) << 32) ^ rng();
       sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
-      b.build(known);
+      b.build(known, known && round > 0);  // the border as round 0 set it, unless overwritten
       // The row-major blocks are filled on demand: fill them in a random order, a few cells'
       // worth at a time, as scans would.
       for (int k = 0; k < 40; ++k) {
