@@ -175,9 +175,9 @@ class SearchWorkspace {
   friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
                             const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
   template <std::size_t M>
-  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*, std::uint64_t,
-                                      CellIndex, CellIndex, const MoveCosts&, const SearchOptions&,
-                                      const StopPredicate&, SearchWorkspace<M>*);
+  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
+                                      const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
+                                      const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
   template <typename Ws>
   friend class detail::OpenList;
 

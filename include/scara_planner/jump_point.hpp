@@ -75,8 +75,12 @@ class GuardedBits {
   /// null, its bordered column-major form `by_col`; both must stay unchanged while the copies
   /// are used. A GuardedBits over words that build() filled from the same C-space may take
   /// them up again.
-  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col)
-      : src_(src), own_col_(by_col == nullptr), cols_(cols), rows_(rows), block_cols_((cols + 63) / 64) {
+  /// `bands` (optional, only with by_col): ObstacleMap::columnBands() of the same C-space,
+  /// which tells the blocks without a blocked cell without reading them.
+  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col,
+              const std::uint64_t* bands = nullptr)
+      : src_(src), bands_(by_col ? bands : nullptr), own_col_(by_col == nullptr), cols_(cols), rows_(rows),
+        block_cols_((cols + 63) / 64) {
     per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     row_w_ = words;
     block_words_ = filledBlockWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
@@ -157,11 +161,13 @@ class GuardedBits {
     const std::uint64_t row_mask = lowBits(nr);
     std::uint64_t block[64];
     std::uint64_t any = 0, every = row_mask;
-    for (int c = 0; c < 64; ++c) {
-      block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
-      if (c < nc) {
-        any |= block[c];
-        every &= block[c];
+    if (bands_ == nullptr || bands_[id] != 0) {  // a block the summary does not show free
+      for (int c = 0; c < 64; ++c) {
+        block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
+        if (c < nc) {
+          any |= block[c];
+          every &= block[c];
+        }
       }
     }
     const std::int64_t w = id >> 6;
@@ -196,6 +202,7 @@ class GuardedBits {
   std::uint64_t* ones_ = nullptr;
   std::size_t block_words_ = 0;  // words of each of the three
   const std::uint64_t* src_;
+  const std::uint64_t* bands_;  // the caller's block summary (indexed like the block bits), or null
   std::size_t per_ = 0;  // words of one copy
   bool own_col_;
   int cols_, rows_;
@@ -413,7 +420,8 @@ inline unsigned successorDirections(const GuardedBits& b, std::int64_t i, int d)
 /// (bit col * rows + row set = blocked, ObstacleMap::bits()) and, when not null, its bordered
 /// column-major form `bordered_by_col` (BorderedBits layout, stride rows + 2,
 /// ObstacleMap::borderedBits()), which is then scanned in place instead of being copied into
-/// the workspace. Every move between free
+/// the workspace, and optionally its block summary `column_bands` (ObstacleMap::columnBands():
+/// a 64 x 64 block it shows free is not read). Every move between free
 /// neighbours is taken as allowed, diagonal ones included: call it only where
 /// jumpPointApplies(costs, true) (the Planner checks). `bits_revision` != 0 says the bits are
 /// the same as in the last call with this workspace, pointers and revision (see
@@ -425,9 +433,9 @@ inline unsigned successorDirections(const GuardedBits& b, std::int64_t i, int d)
 /// kCapacityExceeded.
 template <std::size_t MaxCells>
 SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits,
-                             const std::uint64_t* bordered_by_col, std::uint64_t bits_revision, CellIndex start,
-                             CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
-                             const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
+                             const std::uint64_t* bordered_by_col, const std::uint64_t* column_bands,
+                             std::uint64_t bits_revision, CellIndex start, CellIndex goal, const MoveCosts& costs,
+                             const SearchOptions& options, const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
   using Ws = SearchWorkspace<MaxCells>;
   using Entry = typename Ws::HeapEntry;
   SearchResult result;
@@ -454,7 +462,7 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   touched_count = 0;
   const std::size_t cols = static_cast<std::size_t>(n1), rows = static_cast<std::size_t>(n2);
   ws->defineGuarded(bordered_by_col ? detail::guardedRowWords(cols, rows) : detail::guardedBitsWords(cols, rows));
-  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col);
+  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col, column_bands);
   if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
       bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
     const bool same_grid = !ws->row_words_zero_ && ws->row_cols_ == n1 && ws->row_rows_ == n2;
@@ -554,13 +562,23 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   return result;
 }
 
+/// jumpPointSearch() with the bordered column-major form but no block summary.
+template <std::size_t MaxCells>
+SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits,
+                             const std::uint64_t* bordered_by_col, std::uint64_t bits_revision, CellIndex start,
+                             CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
+                             const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
+  return jumpPointSearch(grid, blocked_bits, bordered_by_col, nullptr, bits_revision, start, goal, costs, options, stop,
+                         ws);
+}
+
 /// jumpPointSearch() without the bordered column-major form: the search copies the C-space
 /// into that layout itself (into the workspace, kept while `bits_revision` is unchanged).
 template <std::size_t MaxCells>
 SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits, std::uint64_t bits_revision,
                              CellIndex start, CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
                              const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
-  return jumpPointSearch(grid, blocked_bits, nullptr, bits_revision, start, goal, costs, options, stop, ws);
+  return jumpPointSearch(grid, blocked_bits, nullptr, nullptr, bits_revision, start, goal, costs, options, stop, ws);
 }
 
 }  // namespace scara_planner

@@ -1,7 +1,7 @@
 // The C-space: circles in the XY plane mapped, in closed form, to blocked joint-space cells.
 // Storage is one bit per cell, column-major, so a joint-1 column is a contiguous bit run; a
 // second copy in the bordered layout that jump point search scans (detail::BorderedBits) is
-// kept in step with it.
+// kept in step with it, and so is a summary of which 64 x 64 blocks hold any blocked cell.
 // Each circle remembers the columns it can touch (its footprint); adding, removing or moving
 // one circle re-rasterises only those columns. MaxCells / MaxObstacles > 0 select fixed-size
 // storage (no heap); 0 selects growable storage.
@@ -40,6 +40,8 @@ class ObstacleMap {
   static constexpr std::size_t kWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
   // (cols + 2)(rows + 2) <= 3 MaxCells + 6 for any grid of at most MaxCells cells.
   static constexpr std::size_t kBorderedWords = MaxCells == 0 ? 0 : (64 + 3 * MaxCells + 6 + 63) / 64 + 2;
+  // One word per 64 x 64 block: (cols / 64 + 1)(rows / 64 + 1) <= M / 4096 + (M + 1) / 64 + 1.
+  static constexpr std::size_t kBandWords = MaxCells == 0 ? 0 : MaxCells / 4096 + (MaxCells + 1) / 64 + 2;
 
  public:
   /// Sets robot, grid and options and removes every obstacle. Fails with kInvalidRobot,
@@ -60,7 +62,10 @@ class ObstacleMap {
     const std::size_t words = (grid.cellCount() + 63) / 64;
     const std::size_t bordered_words =
         detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
-    if (!bits_.resize(words) || !bordered_.resize(bordered_words)) return Status::kCapacityExceeded;
+    const std::size_t block_cols = (static_cast<std::size_t>(grid.cols()) + 63) / 64;
+    const std::size_t bands = (static_cast<std::size_t>(grid.rows()) + 63) / 64;
+    if (!bits_.resize(words) || !bordered_.resize(bordered_words) || !bands_.resize(block_cols * bands))
+      return Status::kCapacityExceeded;
     robot_ = robot;
     grid_ = grid;
     options_ = options;
@@ -179,6 +184,11 @@ class ObstacleMap {
   /// The same cells in the bordered column-major layout (detail::BorderedBits, stride rows + 2,
   /// detail::guardedWords(cols, rows) words, every border bit set).
   const std::uint64_t* borderedBits() const { return bordered_.data(); }
+  /// Which columns hold a blocked cell in which 64-row band: word band * ceil(cols / 64) +
+  /// col / 64, bit col % 64, set exactly when column col has a blocked cell in rows
+  /// [64 band, 64 band + 63]. A zero word is a 64 x 64 block without a blocked cell, which a
+  /// jump point search then need not read.
+  const std::uint64_t* columnBands() const { return bands_.data(); }
   std::size_t blockedCount() const {
     std::size_t n = 0;
     for (std::size_t w = 0; w < bits_.size(); ++w) n += static_cast<std::size_t>(__builtin_popcountll(bits_[w]));
@@ -241,6 +251,7 @@ class ObstacleMap {
     if (empty_ || bits_.size() == 0) return;
     std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
     std::memset(bordered_.data(), 0, bordered_.size() * sizeof(std::uint64_t));
+    std::memset(bands_.data(), 0, bands_.size() * sizeof(std::uint64_t));
     detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
     empty_ = true;
   }
@@ -326,11 +337,15 @@ class ObstacleMap {
     columns_rasterized_ += static_cast<std::size_t>(last_col - first_col + 1);
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
+    const std::size_t block_cols = (static_cast<std::size_t>(grid_.cols()) + 63) / 64;
     runsOf(s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
       const std::size_t base = static_cast<std::size_t>(col) * n2;
       detail::setBitRange(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
       const std::int64_t at = b.at(col, first);
       detail::setBitRange(bordered_.data(), static_cast<std::size_t>(at), static_cast<std::size_t>(at + (last - first)));
+      const std::uint64_t bit = 1ull << (col & 63);
+      std::uint64_t* word = bands_.data() + static_cast<std::size_t>(col >> 6);
+      for (int band = first >> 6; band <= (last >> 6); ++band) word[static_cast<std::size_t>(band) * block_cols] |= bit;
       empty_ = false;
     });
   }
@@ -341,6 +356,9 @@ class ObstacleMap {
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
     const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
     detail::clearBitRange(bordered_.data(), at, at + grid_.rows() - 1);
+    const std::size_t block_cols = (static_cast<std::size_t>(grid_.cols()) + 63) / 64;
+    for (std::size_t k = static_cast<std::size_t>(col >> 6); k < bands_.size(); k += block_cols)
+      bands_[k] &= ~(1ull << (col & 63));
   }
 
   Robot robot_{};
@@ -348,12 +366,13 @@ class ObstacleMap {
   CSpaceOptions options_{};
   Buffer<std::uint64_t, kWords> bits_;
   Buffer<std::uint64_t, kBorderedWords> bordered_;
+  Buffer<std::uint64_t, kBandWords> bands_;  // columnBands()
   Buffer<Slot, MaxObstacles> slots_;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
   std::size_t active_count_ = 0;
   std::size_t columns_rasterized_ = 0;
   std::uint64_t revision_ = 0;
-  bool empty_ = false;  // both bitmaps known to hold no blocked cell
+  bool empty_ = false;  // both bitmaps (and the band summary) known to hold no blocked cell
   bool configured_ = false;
 };
 

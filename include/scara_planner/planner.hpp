@@ -136,8 +136,8 @@ class Planner {
     SearchResult sr;
     auto blocked = [this](CellIndex c) { return map_.blocked(c); };
     if (use_jump_point_) {
-      sr = jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.revision(), s, g, costs_, config_.search,
-                           hooks.stop, &workspace_);
+      sr = jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s, g, costs_,
+                           config_.search, hooks.stop, &workspace_);
     } else if (map_.options().mode == CellMode::kConservative) {
       sr = aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
     } else {

@@ -23,7 +23,8 @@ std::vector<bool> rebuilt(const sp::Robot& robot, const sp::GridGeometry& g, con
 }
 
 /// The map's bordered copy (what jump point search scans) holds the same cells as blocked()
-/// and a blocked one-cell border. Returns the first difference, or "".
+/// and a blocked one-cell border, and its band summary says exactly which columns have a
+/// blocked cell in which 64-row band. Returns the first difference, or "".
 template <typename Map>
 std::string borderedMismatch(const Map& m) {
   const sp::GridGeometry& g = m.grid();
@@ -33,6 +34,15 @@ std::string borderedMismatch(const Map& m) {
       const bool inside = c >= 0 && c < g.cols() && r >= 0 && r < g.rows();
       const bool want = !inside || m.blocked(sp::Cell{c, r});
       if (b.bit(b.at(c, r)) != want) return "cell (" + std::to_string(c) + ", " + std::to_string(r) + ")";
+    }
+  }
+  const int block_cols = (g.cols() + 63) / 64;
+  for (int c = 0; c < g.cols(); ++c) {
+    for (int band = 0; band * 64 < g.rows(); ++band) {
+      bool any = false;
+      for (int r = 64 * band; r < std::min(g.rows(), 64 * band + 64); ++r) any = any || m.blocked(sp::Cell{c, r});
+      const bool bit = (m.columnBands()[band * block_cols + c / 64] >> (c % 64)) & 1u;
+      if (bit != any) return "band summary of column " + std::to_string(c) + ", band " + std::to_string(band);
     }
   }
   return "";
