@@ -196,6 +196,15 @@ template <typename Checker, typename Points, std::size_t MaxPieces>
 [[nodiscard]] Status blendPath(const Checker& checker, const Points& points, const BlendOptions& options,
                                BlendedPath<MaxPieces>* out, BlendStats* stats = nullptr);
 
+/// Certified check of one piece of a blended path with the checker's clearance: a line by
+/// segmentFree, an arc as chords with the certificate blendPath gives its arcs (options'
+/// check_margin and max_chords). True only when proven free; it may refuse a piece that is
+/// free but closer than the margin (minimumClearance then gives the exact lower bound).
+/// *checks (optional) counts the segment checks.
+template <typename Checker>
+bool pieceFree(const Checker& checker, const PathPiece& piece, const BlendOptions& options = BlendOptions{},
+               std::size_t* checks = nullptr);
+
 /// A polyline as a BlendedPath of lines only (every corner sharp): the "stop at every corner"
 /// geometry. Statuses as blendPath.
 template <typename Points, std::size_t MaxPieces>

@@ -540,16 +540,13 @@ sp::PathPiece pieceTail(const sp::PathPiece& p, double sigma) {
 }
 
 /// Certified: is the whole piece free with the map's clearance? First the check the trajectory
-/// layer certified it with (segmentFree for lines, blendPath's chord certificate arcFree for
-/// arcs, with the blend options smoothPath uses); when that cannot prove it, the proven lower
-/// bound of the actual minimum clearance along the piece (exact to 1e-7 m).
+/// layer certified it with (sp::pieceFree: segmentFree for lines, blendPath's chord
+/// certificate for arcs, with the blend options smoothPath uses); when that cannot prove it,
+/// the proven lower bound of the actual minimum clearance along the piece (exact to 1e-7 m).
 template <typename Checker>
-bool pieceFree(const Checker& checker, const sp::PathPiece& p) {
+bool pieceStillFree(const Checker& checker, const sp::PathPiece& p) {
   if (!(p.length > 0.0)) return true;
-  std::size_t checks = 0;
-  const bool fast = p.kind == sp::PieceKind::kLine ? checker.segmentFree(p.a, p.b)
-                                                    : sp::detail::arcFree(checker, p, sp::defaultBlendOptions(), &checks);
-  if (fast) return true;
+  if (sp::pieceFree(checker, p, sp::defaultBlendOptions())) return true;
   return sp::minimumClearance(checker, PieceCurve{&p}).lower_bound >= checker.clearance();
 }
 
@@ -575,9 +572,9 @@ bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t) c
   const sp::PathPiece& current = path[i];
   const double sigma = std::max(0.0, std::min(current.length, s - current.s0));
   // The current piece: its remaining part, or (the certificate it was planned with) all of it.
-  if (!pieceFree(checker, pieceTail(current, sigma)) && !pieceFree(checker, current)) return false;
+  if (!pieceStillFree(checker, pieceTail(current, sigma)) && !pieceStillFree(checker, current)) return false;
   for (std::size_t j = i + 1; j < path.size(); ++j)
-    if (!pieceFree(checker, path[j])) return false;
+    if (!pieceStillFree(checker, path[j])) return false;
   return true;
 }
 

@@ -357,6 +357,41 @@ TEST(TrajectoryTest, EveryBlendArcIsCollisionFree) {
   }
 }
 
+TEST(TrajectoryTest, PieceFreeCertifiesLinesAndArcs) {
+  // Every piece of a blended path passes the check blendPath certified it with; a circle put
+  // on the forearm's midpoint at the middle of a piece makes that piece fail it.
+  Planned p;
+  Scene sc = referenceScene();
+  sc.clearance = 0.01;
+  plan(sc, &p);
+  ASSERT_EQ(p.status, Status::kOk);
+  const auto checker = makeCollisionChecker(p.planner.obstacles());
+  BlendedPath<> path;
+  ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path), Status::kOk);
+  int arcs = 0, lines = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const PathPiece& pc = path[i];
+    std::size_t checks = 0;
+    EXPECT_TRUE(pieceFree(checker, pc, BlendOptions{}, &checks)) << "piece " << i;
+    EXPECT_GE(checks, 1u);
+    if (!(pc.length > 1e-6)) continue;
+    (pc.kind == PieceKind::kArc ? arcs : lines)++;
+    const ArmPose pose = forwardKinematics(sc.robot, pc.position(0.5 * pc.length));
+    const Point2 mid = 0.5 * (pose.elbow + pose.tip);
+    std::vector<CircleObstacle> more = sc.circles;
+    more.push_back(CircleObstacle{mid.x(), mid.y(), 0.005});
+    Planner<> blocked;
+    PlannerConfig cfg;
+    cfg.robot = sc.robot;
+    cfg.cspace.clearance = sc.clearance;
+    ASSERT_EQ(blocked.configure(cfg), Status::kOk);
+    ASSERT_EQ(blocked.setObstacles(more.data(), more.size()), Status::kOk);
+    EXPECT_FALSE(pieceFree(makeCollisionChecker(blocked.obstacles()), pc)) << "piece " << i;
+  }
+  EXPECT_GE(arcs, 1);
+  EXPECT_GE(lines, 1);
+}
+
 TEST(TrajectoryTest, SamplingEndsExactlyAtTheGoal) {
   Buffer<JointVector, 0> pts;
   ASSERT_TRUE(pts.pushBack(JointVector(0.1, -0.2)) && pts.pushBack(JointVector(1.1, 0.7)));

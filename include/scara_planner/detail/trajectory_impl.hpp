@@ -112,6 +112,20 @@ inline bool sweepStep(const TimingStep& st, double x0, double d, double* u, doub
 
 // ---------------------------------------------------------------------------------------------
 
+template <typename Checker>
+bool pieceFree(const Checker& checker, const PathPiece& piece, const BlendOptions& options, std::size_t* checks) {
+  std::size_t n = 0;
+  bool free = true;
+  if (piece.kind == PieceKind::kLine) {
+    n = 1;
+    free = checker.segmentFree(piece.a, piece.b);
+  } else if (piece.length > 0.0) {
+    free = detail::arcFree(checker, piece, options, &n);
+  }
+  if (checks) *checks += n;
+  return free;
+}
+
 template <typename Points, std::size_t MaxPieces>
 Status linearPath(const Points& points, BlendedPath<MaxPieces>* out) {
   const std::size_t n = points.size();
