@@ -332,15 +332,20 @@ TEST(TrajectoryTest, BlendThatCannotBeVerifiedIsRefusedAndTheCornerStops) {
     for (int k = 0; k <= 1000; ++k) EXPECT_FALSE(checker.blocked(path[i].position(path[i].length * k / 1000.0)));
 }
 
+/// The reference scene with 1 cm clearance, planned, shortened and blended.
+void blendedReference(Scene* sc, Planned* p, BlendedPath<>* path) {
+  *sc = referenceScene();
+  sc->clearance = 0.01;
+  plan(*sc, p);
+  ASSERT_EQ(p->status, Status::kOk);
+  ASSERT_EQ(blendPath(makeCollisionChecker(p->planner.obstacles()), p->shortened, BlendOptions{}, path), Status::kOk);
+}
+
 TEST(TrajectoryTest, EveryBlendArcIsCollisionFree) {
+  Scene sc;
   Planned p;
-  Scene sc = referenceScene();
-  sc.clearance = 0.01;
-  plan(sc, &p);
-  ASSERT_EQ(p.status, Status::kOk);
-  const auto checker = makeCollisionChecker(p.planner.obstacles());
   BlendedPath<> path;
-  ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(blendedReference(&sc, &p, &path));
   const ora::Arm arm = armOf(sc.robot);
   const auto disks = disksOf(sc.circles.data(), sc.circles.size());
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -360,14 +365,11 @@ TEST(TrajectoryTest, EveryBlendArcIsCollisionFree) {
 TEST(TrajectoryTest, PieceFreeCertifiesLinesAndArcs) {
   // Every piece of a blended path passes the check blendPath certified it with; a circle put
   // on the forearm's midpoint at the middle of a piece makes that piece fail it.
+  Scene sc;
   Planned p;
-  Scene sc = referenceScene();
-  sc.clearance = 0.01;
-  plan(sc, &p);
-  ASSERT_EQ(p.status, Status::kOk);
-  const auto checker = makeCollisionChecker(p.planner.obstacles());
   BlendedPath<> path;
-  ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path), Status::kOk);
+  ASSERT_NO_FATAL_FAILURE(blendedReference(&sc, &p, &path));
+  const auto checker = makeCollisionChecker(p.planner.obstacles());
   int arcs = 0, lines = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const PathPiece& pc = path[i];
