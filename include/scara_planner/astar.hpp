@@ -83,7 +83,7 @@ class OpenList;
 
 /// One bit per 64 x 64 block of the row-major copy (filled by this search or not).
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
-  return (((cols + 63) / 64) * ((rows + 63) / 64) + 63) / 64;
+  return (blockCount(cols, rows) + 63) / 64;
 }
 /// What GuardedBits needs when the caller has the column-major copy: the row-major copy and
 /// three bits per block (filled; cells possibly not all free; cells all blocked).

@@ -80,7 +80,7 @@ class GuardedBits {
   GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col,
               const std::uint64_t* bands = nullptr)
       : src_(src), bands_(by_col ? bands : nullptr), own_col_(by_col == nullptr), cols_(cols), rows_(rows),
-        block_cols_((cols + 63) / 64) {
+        block_cols_(static_cast<int>(blockColumns(static_cast<std::size_t>(cols)))) {
     per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     row_w_ = words;
     block_words_ = filledBlockWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));

@@ -62,9 +62,9 @@ class ObstacleMap {
     const std::size_t words = (grid.cellCount() + 63) / 64;
     const std::size_t bordered_words =
         detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
-    const std::size_t block_cols = (static_cast<std::size_t>(grid.cols()) + 63) / 64;
-    const std::size_t bands = (static_cast<std::size_t>(grid.rows()) + 63) / 64;
-    if (!bits_.resize(words) || !bordered_.resize(bordered_words) || !bands_.resize(block_cols * bands))
+    const std::size_t blocks =
+        detail::blockCount(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
+    if (!bits_.resize(words) || !bordered_.resize(bordered_words) || !bands_.resize(blocks))
       return Status::kCapacityExceeded;
     robot_ = robot;
     grid_ = grid;
@@ -184,10 +184,10 @@ class ObstacleMap {
   /// The same cells in the bordered column-major layout (detail::BorderedBits, stride rows + 2,
   /// detail::guardedWords(cols, rows) words, every border bit set).
   const std::uint64_t* borderedBits() const { return bordered_.data(); }
-  /// Which columns hold a blocked cell in which 64-row band: word band * ceil(cols / 64) +
-  /// col / 64, bit col % 64, set exactly when column col has a blocked cell in rows
-  /// [64 band, 64 band + 63]. A zero word is a 64 x 64 block without a blocked cell, which a
-  /// jump point search then need not read.
+  /// Which columns hold a blocked cell in which 64-row band: one word per 64 x 64 block
+  /// (numbered as at detail::blockColumns), bit col % 64 set exactly when column col has a
+  /// blocked cell in rows [64 band, 64 band + 63]. A zero word is a block without a blocked
+  /// cell, which a jump point search then need not read.
   const std::uint64_t* columnBands() const { return bands_.data(); }
   std::size_t blockedCount() const {
     std::size_t n = 0;
@@ -337,7 +337,7 @@ class ObstacleMap {
     columns_rasterized_ += static_cast<std::size_t>(last_col - first_col + 1);
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
-    const std::size_t block_cols = (static_cast<std::size_t>(grid_.cols()) + 63) / 64;
+    const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
     runsOf(s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
       const std::size_t base = static_cast<std::size_t>(col) * n2;
       detail::setBitRange(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
@@ -356,7 +356,7 @@ class ObstacleMap {
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
     const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
     detail::clearBitRange(bordered_.data(), at, at + grid_.rows() - 1);
-    const std::size_t block_cols = (static_cast<std::size_t>(grid_.cols()) + 63) / 64;
+    const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
     for (std::size_t k = static_cast<std::size_t>(col >> 6); k < bands_.size(); k += block_cols)
       bands_[k] &= ~(1ull << (col & 63));
   }

@@ -15,6 +15,12 @@ namespace detail {
 constexpr std::size_t guardedWords(std::size_t cols, std::size_t rows) {
   return (64 + (cols + 2) * (rows + 2) + 63) / 64 + 2;
 }
+/// 64 x 64 blocks of a cols x rows grid, numbered band * blockColumns(cols) + col / 64 with
+/// band = row / 64: how the search's row-major block bits and the ObstacleMap's band summary
+/// are both indexed.
+constexpr std::size_t blockColumns(std::size_t cols) { return (cols + 63) / 64; }
+constexpr std::size_t blockCount(std::size_t cols, std::size_t rows) { return blockColumns(cols) * ((rows + 63) / 64); }
+
 /// A bit-packed grid with a blocked one-cell border: bit kOrigin + (major + 1) * stride +
 /// minor + 1 is cell (major, minor), stride = minor extent + 2. Cells along the minor axis
 /// are contiguous, so a run along it is scanned 64 cells per load. kOrigin leaves room for the
