@@ -111,6 +111,9 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
   cfg.search.algorithm = options.search;
   cfg.cost = scenario.cost;
   cfg.max_velocity = r.limits.max_velocity;
+  // The whole C-space in setObstacles, so that the reported C-space and search times are each
+  // their own (deferral would move part of the first into the second).
+  cfg.deferred_cspace = false;
 
   Planner<> planner;
   Status s = planner.configure(cfg);
@@ -139,7 +142,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
     goals.push_back(*scenario.goal);
   } else {
     const CartesianGoalChoice choice =
-        chooseCartesianGoals(scenario.robot, planner.obstacles(), *scenario.goal_xy, scenario.elbow, "goal_xy");
+        chooseCartesianGoals(scenario.robot, planner.obstacleMapAsIs(), *scenario.goal_xy, scenario.elbow, "goal_xy");
     r.goal_candidates = choice.candidates;
     if (choice.status != Status::kOk) {
       r.status = choice.status;
@@ -168,7 +171,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
     }
     if (o.status == Status::kOk) {
       o.times.path_us = microseconds(clock.search_end, clock.path_end);
-      smooth(planner.obstacles(), r.limits, &o);
+      smooth(planner.obstacleMapAsIs(), r.limits, &o);  // circles only: nothing to rasterise
     }
     r.times.search_us += o.times.search_us;
     if (!goal_of.empty()) {

@@ -3,8 +3,10 @@
 // second copy in the bordered layout that jump point search scans (detail::BorderedBits) is
 // kept in step with it, and so is a summary of which 64 x 64 blocks hold any blocked cell.
 // Each circle remembers the columns it can touch (its footprint); adding, removing or moving
-// one circle re-rasterises only those columns. MaxCells / MaxObstacles > 0 select fixed-size
-// storage (no heap); 0 selects growable storage.
+// one circle re-rasterises only those columns. With deferral on (setDeferred), those columns
+// are only marked pending, read as blocked, and rasterised when asked for (rasterize()): a
+// planner then builds just the columns a query can need. MaxCells / MaxObstacles > 0 select
+// fixed-size storage (no heap); 0 selects growable storage.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +44,8 @@ class ObstacleMap {
   static constexpr std::size_t kBorderedWords = MaxCells == 0 ? 0 : (64 + 3 * MaxCells + 6 + 63) / 64 + 2;
   // One word per 64 x 64 block: (cols / 64 + 1)(rows / 64 + 1) <= M / 4096 + (M + 1) / 64 + 1.
   static constexpr std::size_t kBandWords = MaxCells == 0 ? 0 : MaxCells / 4096 + (MaxCells + 1) / 64 + 2;
+  // One bit per column (cols <= MaxCells).
+  static constexpr std::size_t kColumnWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
 
  public:
   /// Sets robot, grid and options and removes every obstacle. Fails with kInvalidRobot,
@@ -64,7 +68,9 @@ class ObstacleMap {
         detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
     const std::size_t blocks =
         detail::blockCount(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
-    if (!bits_.resize(words) || !bordered_.resize(bordered_words) || !bands_.resize(blocks))
+    const std::size_t col_words = (static_cast<std::size_t>(grid.cols()) + 63) / 64;
+    if (!bits_.resize(words) || !bordered_.resize(bordered_words) || !bands_.resize(blocks) ||
+        !pending_.resize(col_words) || !fenced_.resize(col_words) || !dirty_.resize(col_words))
       return Status::kCapacityExceeded;
     robot_ = robot;
     grid_ = grid;
@@ -118,6 +124,10 @@ class ObstacleMap {
     (void)pushed;
     for (int r = 0; r < gone.n_ranges; ++r) {
       const ColumnRange& cr = gone.ranges[r];
+      if (deferred_) {
+        markPending(cr.first, cr.last);
+        continue;
+      }
       for (int col = cr.first; col <= cr.last; ++col) clearColumn(col);
       // Re-rasterise every other circle over the part of its footprint that was cleared.
       for (const Slot& other : slots_) {
@@ -178,18 +188,31 @@ class ObstacleMap {
       if (slots_[i].active) f(static_cast<ObstacleId>(i), slots_[i].circle);
   }
 
-  bool blocked(CellIndex i) const { return (bits_.data()[i >> 6] >> (i & 63u)) & 1u; }
+  bool blocked(CellIndex i) const {
+    fence();
+    return (bits_.data()[i >> 6] >> (i & 63u)) & 1u;
+  }
   bool blocked(const Cell& c) const { return blocked(grid_.index(c)); }
-  const std::uint64_t* bits() const { return bits_.data(); }
+  const std::uint64_t* bits() const {
+    fence();
+    return bits_.data();
+  }
   /// The same cells in the bordered column-major layout (detail::BorderedBits, stride rows + 2,
   /// detail::guardedWords(cols, rows) words, every border bit set).
-  const std::uint64_t* borderedBits() const { return bordered_.data(); }
+  const std::uint64_t* borderedBits() const {
+    fence();
+    return bordered_.data();
+  }
   /// Which columns hold a blocked cell in which 64-row band: one word per 64 x 64 block
   /// (numbered as at detail::blockColumns), bit col % 64 set exactly when column col has a
   /// blocked cell in rows [64 band, 64 band + 63]. A zero word is a block without a blocked
   /// cell, which a jump point search then need not read.
-  const std::uint64_t* columnBands() const { return bands_.data(); }
+  const std::uint64_t* columnBands() const {
+    fence();
+    return bands_.data();
+  }
   std::size_t blockedCount() const {
+    fence();
     std::size_t n = 0;
     for (std::size_t w = 0; w < bits_.size(); ++w) n += static_cast<std::size_t>(__builtin_popcountll(bits_[w]));
     return n;
@@ -199,8 +222,80 @@ class ObstacleMap {
   /// assign, clear); lets a search keep state derived from bits() while it stays the same.
   std::uint64_t revision() const { return revision_; }
 
-  /// Columns rasterised since configure(); lets tests and benchmarks see incremental work.
+  /// Columns rasterised since configure(), one per circle and column; lets tests and
+  /// benchmarks see incremental (and deferred) work.
   std::size_t columnsRasterized() const { return columns_rasterized_; }
+
+  /// Deferred rasterisation, off after construction. While on, add, remove, move and assign
+  /// keep each circle and its footprint but only mark the columns it touches pending. A pending
+  /// column reads as wholly blocked in bits(), blocked(), borderedBits(), columnBands() and
+  /// blockedCount(), so that no reader ever takes a cell for free that might not be;
+  /// rasterize() brings columns up to date. Turning deferral off rasterises every pending
+  /// column; configure() and clear() leave none pending (and keep the setting).
+  void setDeferred(bool on) {
+    deferred_ = on;
+    if (!on) rasterizeAll();
+  }
+  bool deferred() const { return deferred_; }
+  std::size_t pendingColumns() const { return pending_count_; }
+  bool pending(int col) const { return testColumn(pending_, col); }
+  /// The highest pending column <= col, or -1 if there is none.
+  int pendingAtOrBelow(int col) const {
+    if (pending_count_ == 0 || col < 0) return -1;
+    col = col < grid_.cols() ? col : grid_.cols() - 1;
+    std::size_t w = static_cast<std::size_t>(col) >> 6;
+    std::uint64_t v = pending_.data()[w] & (~0ull >> (63u - (static_cast<unsigned>(col) & 63u)));
+    while (v == 0) {
+      if (w == 0) return -1;
+      v = pending_.data()[--w];
+    }
+    return static_cast<int>(w * 64 + 63 - static_cast<std::size_t>(__builtin_clzll(v)));
+  }
+  /// The lowest pending column >= col, or cols if there is none.
+  int pendingAtOrAbove(int col) const {
+    const int n = grid_.cols();
+    if (pending_count_ == 0 || col >= n) return n;
+    col = col > 0 ? col : 0;
+    std::size_t w = static_cast<std::size_t>(col) >> 6;
+    std::uint64_t v = pending_.data()[w] & (~0ull << (static_cast<unsigned>(col) & 63u));
+    while (v == 0) {
+      if (++w >= pending_.size()) return n;
+      v = pending_.data()[w];
+    }
+    return static_cast<int>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(v)));
+  }
+
+  /// Rasterises every pending column in [first_col, last_col] (clamped to the grid) from all
+  /// circles; the other columns are left as they are.
+  void rasterize(int first_col, int last_col) {
+    first_col = first_col > 0 ? first_col : 0;
+    last_col = last_col < grid_.cols() - 1 ? last_col : grid_.cols() - 1;
+    bool changed = false;
+    for (int a = pendingAtOrAbove(first_col); a <= last_col; a = pendingAtOrAbove(a)) {
+      int b = a;
+      while (b < last_col && pending(b + 1)) ++b;
+      for (int col = a; col <= b; ++col) {
+        resetColumn(&pending_, col);
+        if (!testColumn(fenced_, col)) --unfenced_count_;
+        resetColumn(&fenced_, col);
+        clearColumn(col);
+      }
+      pending_count_ -= static_cast<std::size_t>(b - a + 1);
+      for (const Slot& s : slots_) {
+        if (!s.active) continue;
+        for (int k = 0; k < s.n_ranges; ++k) {
+          const int lo = std::max(a, s.ranges[k].first), hi = std::min(b, s.ranges[k].last);
+          if (lo <= hi) rasterizeColumns(s, lo, hi);
+        }
+      }
+      changed = true;
+      a = b + 1;
+    }
+    if (changed) ++revision_;
+  }
+  void rasterizeAll() {
+    if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);
+  }
 
   /// Exact: does configuration q collide with any circle (using the options' clearance)?
   bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
@@ -246,9 +341,26 @@ class ObstacleMap {
     bool active = false;
   };
 
-  /// Frees every cell of both bitmaps (no-op when nothing was set since the last time).
+  static bool testColumn(const Buffer<std::uint64_t, kColumnWords>& set, int col) {
+    return (set.data()[static_cast<std::size_t>(col) >> 6] >> (static_cast<unsigned>(col) & 63u)) & 1u;
+  }
+  static void resetColumn(Buffer<std::uint64_t, kColumnWords>* set, int col) {
+    set->data()[static_cast<std::size_t>(col) >> 6] &= ~(1ull << (static_cast<unsigned>(col) & 63u));
+  }
+  static void zero(Buffer<std::uint64_t, kColumnWords>* set) {
+    std::memset(set->data(), 0, set->size() * sizeof(std::uint64_t));
+  }
+
+  /// Frees every cell of both bitmaps (no-op when nothing was set since the last time); no
+  /// column is pending after it.
   void clearBitmaps() {
+    if (pending_count_ != 0) {
+      zero(&pending_);
+      zero(&fenced_);
+      pending_count_ = unfenced_count_ = 0;
+    }
     if (empty_ || bits_.size() == 0) return;
+    zero(&dirty_);
     std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
     std::memset(bordered_.data(), 0, bordered_.size() * sizeof(std::uint64_t));
     std::memset(bands_.data(), 0, bands_.size() * sizeof(std::uint64_t));
@@ -264,7 +376,57 @@ class ObstacleMap {
     computeFootprint(&sl);
     ++active_count_;
     ++revision_;
-    for (int r = 0; r < sl.n_ranges; ++r) rasterizeColumns(sl, sl.ranges[r].first, sl.ranges[r].last);
+    for (int r = 0; r < sl.n_ranges; ++r) {
+      if (deferred_) markPending(sl.ranges[r].first, sl.ranges[r].last);
+      else rasterizeColumns(sl, sl.ranges[r].first, sl.ranges[r].last);
+    }
+  }
+
+  /// Marks columns [first, last] pending. Their cells are blocked in the bitmaps only when
+  /// somebody reads them (fence()): a column rasterised before that is never written twice.
+  void markPending(int first, int last) {
+    std::size_t added = 0;
+    for (int col = first; col <= last; ++col) {
+      std::uint64_t& w = pending_.data()[static_cast<std::size_t>(col) >> 6];
+      const std::uint64_t bit = 1ull << (static_cast<unsigned>(col) & 63u);
+      added += (w & bit) ? 0u : 1u;
+      w |= bit;
+    }
+    pending_count_ += added;
+    unfenced_count_ += added;
+  }
+
+  /// Blocks every cell of the pending columns not blocked yet, in all three bitmaps, so that
+  /// every reader sees a pending column as blocked. Not a change of the map's contents (a
+  /// pending column means blocked), so the revision stays.
+  void fence() const {
+    if (unfenced_count_ != 0) fenceNow();
+  }
+  void fenceNow() const {
+    const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
+    const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      std::uint64_t todo = pending_[k] & ~fenced_[k];
+      fenced_[k] |= todo;
+      dirty_[k] |= todo;
+      const std::uint64_t mask = todo;
+      for (std::size_t w = k; mask != 0 && w < bands_.size(); w += block_cols) bands_[w] |= mask;
+      while (todo != 0) {
+        // One run of adjacent columns: contiguous in both column-major layouts (in the
+        // bordered one with the border bits between them, which are set anyway).
+        const unsigned lo = static_cast<unsigned>(__builtin_ctzll(todo));
+        const std::uint64_t from_lo = todo >> lo;
+        const unsigned len = ~from_lo == 0 ? 64u - lo : static_cast<unsigned>(__builtin_ctzll(~from_lo));
+        todo &= len + lo >= 64 ? 0 : ~0ull << (lo + len);
+        const std::size_t f = k * 64 + lo, l = f + len - 1;
+        detail::setBitRange(bits_.data(), f * n2, (l + 1) * n2 - 1);
+        detail::setBitRange(bordered_.data(), static_cast<std::size_t>(b.at(static_cast<int>(f), 0)),
+                            static_cast<std::size_t>(b.at(static_cast<int>(l), static_cast<int>(n2) - 1)));
+      }
+    }
+    unfenced_count_ = 0;
+    empty_ = false;
   }
 
   void computeFootprint(Slot* s) const {
@@ -346,11 +508,15 @@ class ObstacleMap {
       const std::uint64_t bit = 1ull << (col & 63);
       std::uint64_t* word = bands_.data() + static_cast<std::size_t>(col >> 6);
       for (int band = first >> 6; band <= (last >> 6); ++band) word[static_cast<std::size_t>(band) * block_cols] |= bit;
+      dirty_[static_cast<std::size_t>(col >> 6)] |= bit;
       empty_ = false;
     });
   }
 
+  /// Frees every cell of one column (nothing to do if none was written since the last time).
   void clearColumn(int col) {
+    if (!testColumn(dirty_, col)) return;
+    resetColumn(&dirty_, col);
     const std::size_t base = static_cast<std::size_t>(col) * static_cast<std::size_t>(grid_.rows());
     detail::clearBitRange(bits_.data(), base, base + grid_.rows() - 1);
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
@@ -364,15 +530,23 @@ class ObstacleMap {
   Robot robot_{};
   GridGeometry grid_{};
   CSpaceOptions options_{};
-  Buffer<std::uint64_t, kWords> bits_;
-  Buffer<std::uint64_t, kBorderedWords> bordered_;
-  Buffer<std::uint64_t, kBandWords> bands_;  // columnBands()
+  // The bitmaps are mutable for fence(), which a const reader may have to run first.
+  mutable Buffer<std::uint64_t, kWords> bits_;
+  mutable Buffer<std::uint64_t, kBorderedWords> bordered_;
+  mutable Buffer<std::uint64_t, kBandWords> bands_;  // columnBands()
   Buffer<Slot, MaxObstacles> slots_;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
+  // One bit per column each. pending_: see setDeferred(); fenced_: pending and already blocked
+  // in the bitmaps; dirty_: may hold a blocked cell (a clear column need not be cleared).
+  Buffer<std::uint64_t, kColumnWords> pending_;
+  mutable Buffer<std::uint64_t, kColumnWords> fenced_, dirty_;
+  std::size_t pending_count_ = 0;
+  mutable std::size_t unfenced_count_ = 0;
   std::size_t active_count_ = 0;
   std::size_t columns_rasterized_ = 0;
   std::uint64_t revision_ = 0;
-  bool empty_ = false;  // both bitmaps (and the band summary) known to hold no blocked cell
+  mutable bool empty_ = false;  // both bitmaps (and the band summary) known to hold no blocked cell
+  bool deferred_ = false;
   bool configured_ = false;
 };
 

@@ -23,6 +23,7 @@ struct PathResult {
   double length = std::numeric_limits<double>::infinity();   ///< joint-space length of waypoints, rad
   std::size_t expanded = 0;         ///< cells (A*) or jump points taken from the open list
   std::size_t scanned = 0;          ///< jump point search: cells jumped over (A*: 0)
+  std::size_t searches = 0;         ///< searches run: more than 1 when a deferred C-space grew
   SearchAlgorithm algorithm = SearchAlgorithm::kAStar;  ///< the search that ran
   std::size_t reachable_cells = 0;  ///< on kNoPath: cells reachable from the start cell
   CellId start_cell = 0;            ///< 0 when not determined

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "scara_planner/astar.hpp"
 #include "scara_planner/jump_point.hpp"
@@ -28,6 +29,10 @@ struct PlannerConfig {
   CostModel cost = CostModel::kJointDistance;
   /// Joint speed limits used by kMotionTime, rad/s (> 0).
   std::array<double, 2> max_velocity{degToRad(360.0), degToRad(540.0)};
+  /// Rasterise lazily: obstacle changes only mark columns pending, and plan() rasterises the
+  /// columns a query can need (see Planner::plan). Same paths and costs either way; off, every
+  /// change is rasterised at once (setObstacles() then costs what plan() saves).
+  bool deferred_cspace = true;
 };
 
 /// Phases reported to PlanHooks::on_phase so that callers can time them (the core has no clock).
@@ -41,6 +46,28 @@ struct PlanHooks {
     if (on_phase) on_phase(ctx, p);
   }
 };
+
+namespace detail {
+
+/// The least obstacle-free cost (detail::OctileHeuristic: exact on a free grid) from cell s to
+/// cell g through a cell of column col of a grid with `rows` rows. As a function of the row it
+/// is convex and piecewise linear with its kinks at the rows of s and g and one column distance
+/// away from them, so the least is at one of those (clamped to the grid). It does not decrease
+/// as col moves away from the columns of s and g.
+inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, int col, int rows) {
+  const OctileHeuristic hs{s.col, s.row, costs.along_q1, costs.along_q2, costs.diagonal};
+  const OctileHeuristic hg{g.col, g.row, costs.along_q1, costs.along_q2, costs.diagonal};
+  const int ds = std::abs(col - s.col), dg = std::abs(col - g.col);
+  const int candidates[6] = {s.row, s.row - ds, s.row + ds, g.row, g.row - dg, g.row + dg};
+  double best = std::numeric_limits<double>::infinity();
+  for (int r : candidates) {
+    r = r < 0 ? 0 : (r > rows - 1 ? rows - 1 : r);
+    best = std::min(best, hs(col, r) + hg(col, r));
+  }
+  return best;
+}
+
+}  // namespace detail
 
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
 class Planner {
@@ -72,6 +99,7 @@ class Planner {
     }
     s = map_.configure(config.robot, grid, config.cspace);
     if (s != Status::kOk) return s;
+    map_.setDeferred(config.deferred_cspace);
     s = workspace_.reserve(grid.cellCount());
     if (s != Status::kOk) return s;
     if (!scratch_.reserve(grid.cellCount())) return Status::kCapacityExceeded;
@@ -105,10 +133,24 @@ class Planner {
   SearchAlgorithm searchAlgorithm() const { return use_jump_point_ ? SearchAlgorithm::kJumpPoint : SearchAlgorithm::kAStar; }
   /// The search state of the last plan() (costs, parents, jump point copies), read-only.
   const SearchWorkspace<MaxCells>& workspace() const { return workspace_; }
-  Map& obstacles() { return map_; }
-  const Map& obstacles() const { return map_; }
+  /// The obstacle map, every column rasterised first (with deferral, that is where the work
+  /// plan() did not need is done): its cells are exact whichever way it is read. Changes made
+  /// through it (add, move, remove) are deferred again until the next plan() or obstacles().
+  /// The const form rasterises too, so it is not safe to call from two threads at once.
+  Map& obstacles() {
+    map_.rasterizeAll();
+    return map_;
+  }
+  const Map& obstacles() const {
+    map_.rasterizeAll();
+    return map_;
+  }
+  /// The map as it stands, pending columns (read as blocked) included: for looking at what
+  /// deferral left undone (pendingColumns(), columnsRasterized()) without doing it.
+  const Map& obstacleMapAsIs() const { return map_; }
 
-  /// Replaces every obstacle (full C-space rebuild). See ObstacleMap::assign.
+  /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping).
+  /// See ObstacleMap::assign.
   [[nodiscard]] Status setObstacles(const CircleObstacle* circles, std::size_t n, std::size_t* bad_index = nullptr) {
     if (!configured_) return Status::kNotConfigured;
     return map_.assign(circles, n, bad_index);
@@ -120,12 +162,21 @@ class Planner {
   /// kGoalOutOfLimits, kStartInCollision, kGoalInCollision, kStartCellBlocked,
   /// kGoalCellBlocked, kNoPath (with reachable_cells), kBudgetExhausted, kStopped,
   /// kCapacityExceeded.
+  ///
+  /// With deferral (PlannerConfig::deferred_cspace), pending columns read as blocked, so a
+  /// search never enters one. plan() first rasterises the columns of the start and goal cells,
+  /// those between them and a margin; a path found then is optimal if every path through a
+  /// pending column costs more, which the obstacle-free cost via the nearest pending column
+  /// either side bounds (detail::OctileHeuristic: exact on a free grid). Otherwise it rasterises every
+  /// column that bound does not rule out (all of them after kNoPath) and searches again; the
+  /// second result is then optimal (a third search after all columns only if rounding made
+  /// the bound fail again). expanded and scanned count every search, searches says how many.
   [[nodiscard]] Status plan(const JointVector& start, const JointVector& goal, Result* out,
                             const PlanHooks& hooks = PlanHooks{}) {
     out->waypoints.clear();
     out->cell_ids.clear();
     out->cost = out->length = std::numeric_limits<double>::infinity();
-    out->expanded = out->reachable_cells = out->scanned = 0;
+    out->expanded = out->reachable_cells = out->scanned = out->searches = 0;
     out->start_cell = out->goal_cell = 0;
     out->status = checkEndpoints(start, goal, out);
     if (out->status != Status::kOk) return out->status;
@@ -133,22 +184,24 @@ class Planner {
     const CellIndex s = grid.index(start_cell_), g = grid.index(goal_cell_);
 
     hooks.phase(PlanPhase::kSearchBegin);
-    SearchResult sr;
-    auto blocked = [this](CellIndex c) { return map_.blocked(c); };
-    if (use_jump_point_) {
-      sr = jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s, g, costs_,
-                           config_.search, hooks.stop, &workspace_);
-    } else if (map_.options().mode == CellMode::kConservative) {
-      sr = aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
-    } else {
-      auto move_ok = [this, &grid](CellIndex a, CellIndex b) {
-        return map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)));
-      };
-      sr = aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
-    }
-    hooks.phase(PlanPhase::kSearchEnd);
+    SearchResult sr = search(s, g, hooks);
     out->expanded = sr.expanded;
     out->scanned = sr.scanned;
+    out->searches = 1;
+    for (bool grown = false; map_.pendingColumns() != 0 && (sr.status == Status::kOk || sr.status == Status::kNoPath);
+         grown = true) {
+      // Relative slack: the found cost is a sum of many steps, the bound a few products.
+      const double inf = std::numeric_limits<double>::infinity();
+      const double bound = sr.status == Status::kOk ? sr.cost * (1.0 + 1e-9) : inf;
+      if (sr.status == Status::kOk && pendingDetourCost() > bound) break;
+      // Once grown, the bound holds but for rounding: then every column, so that this ends.
+      rasterizeDetours(grown ? inf : bound);
+      sr = search(s, g, hooks);
+      out->expanded += sr.expanded;
+      out->scanned += sr.scanned;
+      ++out->searches;
+    }
+    hooks.phase(PlanPhase::kSearchEnd);
     out->algorithm = sr.algorithm;
     if (sr.status != Status::kOk) {
       if (sr.status == Status::kNoPath) out->reachable_cells = sr.reached;
@@ -175,6 +228,69 @@ class Planner {
   }
 
  private:
+  SearchResult search(CellIndex s, CellIndex g, const PlanHooks& hooks) {
+    const GridGeometry& grid = map_.grid();
+    auto blocked = [this](CellIndex c) { return map_.blocked(c); };
+    if (use_jump_point_)
+      return jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s, g, costs_,
+                             config_.search, hooks.stop, &workspace_);
+    if (map_.options().mode == CellMode::kConservative)
+      return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
+    auto move_ok = [this, &grid](CellIndex a, CellIndex b) {
+      return map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)));
+    };
+    return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
+  }
+
+  double detourCost(int col) const { return detail::detourCost(costs_, start_cell_, goal_cell_, col, map_.grid().rows()); }
+
+  /// The columns of the start and goal cells and those between them, which plan() rasterises
+  /// before it searches; every pending column lies outside them.
+  int spanFirst() const { return std::min(start_cell_.col, goal_cell_.col); }
+  int spanLast() const { return std::max(start_cell_.col, goal_cell_.col); }
+
+  /// A lower bound on the cost of any path through a pending column: the detour cost of the
+  /// nearest pending column either side (detourCost grows away from the span).
+  double pendingDetourCost() const {
+    double c = std::numeric_limits<double>::infinity();
+    const int below = map_.pendingAtOrBelow(spanFirst() - 1), above = map_.pendingAtOrAbove(spanLast() + 1);
+    if (below >= 0) c = std::min(c, detourCost(below));
+    if (above < map_.grid().cols()) c = std::min(c, detourCost(above));
+    return c;
+  }
+
+  /// Rasterises every column whose detour cost is at most `bound` (all of them for +inf).
+  void rasterizeDetours(double bound) {
+    if (!(bound < std::numeric_limits<double>::infinity())) {
+      map_.rasterizeAll();
+      return;
+    }
+    int first = spanFirst(), last = spanLast();
+    while (first > 0 && detourCost(first - 1) <= bound) --first;
+    while (last < map_.grid().cols() - 1 && detourCost(last + 1) <= bound) ++last;
+    map_.rasterize(first, last);
+  }
+
+  /// With deferral: rasterises the columns of every cell the start and the goal may be
+  /// placed in, those between them, and a margin either side of a sixteenth of that span
+  /// plus eight columns, so that a path with a small detour needs no second search.
+  void rasterizeEndpointColumns(const JointVector& start, const JointVector& goal) {
+    if (map_.pendingColumns() == 0) return;
+    const GridGeometry& grid = map_.grid();
+    Cell cand[4];
+    int first = grid.cols(), last = -1;
+    for (const JointVector* q : {&start, &goal}) {
+      const int n = grid.cellsContaining(*q, cand);
+      for (int i = 0; i < n; ++i) {
+        first = std::min(first, cand[i].col);
+        last = std::max(last, cand[i].col);
+      }
+    }
+    if (last < first) return;
+    const int margin = 8 + (last - first) / 16;
+    map_.rasterize(first - margin, last + margin);
+  }
+
   /// Appends q unless it repeats the last waypoint (within kSamePoint rad, far below any grid
   /// step); on a repeat, `exact` says q replaces it (the exact goal wins over its cell centre).
   template <typename Points>
@@ -211,6 +327,7 @@ class Planner {
     if (!robot.withinLimits(goal)) return Status::kGoalOutOfLimits;
     if (!map_.configurationFree(start)) return Status::kStartInCollision;
     if (!map_.configurationFree(goal)) return Status::kGoalInCollision;
+    rasterizeEndpointColumns(start, goal);
     const GridGeometry& grid = map_.grid();
     const bool start_ok = pickCell(start, &start_cell_);
     out->start_cell = grid.id(start_cell_);
@@ -222,7 +339,7 @@ class Planner {
   }
 
   PlannerConfig config_{};
-  Map map_;
+  mutable Map map_;  // mutable: obstacles() const rasterises pending columns
   SearchWorkspace<MaxCells> workspace_;
   ScratchArray<CellIndex, MaxCells> scratch_;  // path cells, written before read: never zeroed
   MoveCosts costs_{};

@@ -286,8 +286,8 @@ void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPt
 sp::Status PlannerRos::applyObstacles(const std::vector<sp::CircleObstacle>& circles) {
   auto& map = planner_.obstacles();
   auto same = [](const sp::CircleObstacle& a, const sp::CircleObstacle& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; };
-  // A few circles moved (the usual sensor update): move only those, which re-rasterises only
-  // their columns. Otherwise rebuild.
+  // A few circles moved (the usual sensor update): move only those, which re-rasterises (with
+  // the default deferral: marks for the next plan) only their columns. Otherwise rebuild.
   if (circles.size() == obstacles_.size()) {
     std::vector<std::size_t> changed;
     for (std::size_t i = 0; i < circles.size() && changed.size() <= 8; ++i)
@@ -373,7 +373,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   }
   // The core trajectory layer, as scara_plan runs it (src/scenario_runner.hpp).
   sp::SmoothedPath smoothed;
-  sp::smoothPath(planner_.obstacles(), path_.waypoints, params_.limits, &smoothed);
+  sp::smoothPath(planner_.obstacleMapAsIs(), path_.waypoints, params_.limits, &smoothed);
   if (smoothed.status != sp::Status::kOk) {
     out.status = smoothed.status;
     out.detail = "in " + smoothed.failed_stage;
@@ -401,7 +401,7 @@ PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& 
                                                                         : sp::ElbowPreference::kAuto;
   // The same choice as scara_plan's goal_xy (src/scenario_runner.hpp).
   const sp::CartesianGoalChoice choice = sp::chooseCartesianGoals(
-      params_.planner.robot, planner_.obstacles(), sp::Point2(goal.x, goal.y), preference, "goal_position");
+      params_.planner.robot, planner_.obstacleMapAsIs(), sp::Point2(goal.x, goal.y), preference, "goal_position");
   if (choice.status != sp::Status::kOk) {
     out.status = choice.status;
     out.detail = (choice.qualifier.empty() ? "" : choice.qualifier.substr(1) + ": ") + choice.detail;
@@ -493,7 +493,7 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, scara_planner::
     // A start problem is reported as such even when the Cartesian goal is also bad.
     const sp::Robot& robot = params_.planner.robot;
     if (!robot.withinLimits(start)) return fail(sp::Status::kStartOutOfLimits, "");
-    if (!planner_.obstacles().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
+    if (!planner_.obstacleMapAsIs().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
     plan = planToPositionLocked(start, p, elbow, &goal);
   }
   res.planning_time = plan.planning_time;
@@ -555,11 +555,11 @@ bool pieceStillFree(const Checker& checker, const sp::PathPiece& p) {
 bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t) const {
   // The rest of the motion is exactly the rest of the blended path (lines and certified arcs):
   // the arm follows trajectory.path() at every instant, not the chords between samples.
-  const auto checker = sp::makeCollisionChecker(planner_.obstacles());
+  const auto checker = sp::makeCollisionChecker(planner_.obstacleMapAsIs());
   const sp::Trajectory<>& traj = active.trajectory;
   const sp::BlendedPath<>& path = traj.path();
   const auto& knots = traj.knots();
-  if (path.size() == 0 || knots.size() < 2) return planner_.obstacles().configurationFree(path.goal());
+  if (path.size() == 0 || knots.size() < 2) return planner_.obstacleMapAsIs().configurationFree(path.goal());
   // Path parameter reached at time t (the time law of Trajectory::evaluate).
   double s = path.length();
   if (t < traj.duration()) {

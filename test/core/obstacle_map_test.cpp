@@ -156,3 +156,115 @@ TEST(ObstacleMap, CapacityOfFixedStorageIsEnforced) {
 }
 
 }  // namespace
+
+namespace {
+
+/// With deferral: every pending column wholly blocked (in blocked(), the bordered copy and the
+/// band summary), every other column exactly as in `eager`, and the pending-column lookups as
+/// a scan finds them. Returns the first difference, or "".
+std::string deferredMismatch(const sp::ObstacleMap<>& m, const sp::ObstacleMap<>& eager) {
+  const sp::GridGeometry& g = m.grid();
+  std::size_t pending = 0;
+  for (int c = 0; c < g.cols(); ++c) {
+    pending += m.pending(c) ? 1u : 0u;
+    for (int r = 0; r < g.rows(); ++r) {
+      const bool want = m.pending(c) || eager.blocked(sp::Cell{c, r});
+      if (m.blocked(sp::Cell{c, r}) != want) return "cell (" + std::to_string(c) + ", " + std::to_string(r) + ")";
+    }
+    int below = c, above = c;
+    while (below >= 0 && !m.pending(below)) --below;
+    while (above < g.cols() && !m.pending(above)) ++above;
+    if (m.pendingAtOrBelow(c) != below || m.pendingAtOrAbove(c) != above)
+      return "pending lookups at column " + std::to_string(c);
+  }
+  if (pending != m.pendingColumns()) return "pendingColumns() " + std::to_string(m.pendingColumns());
+  return borderedMismatch(m);
+}
+
+}  // namespace
+
+TEST(ObstacleMap, DeferredUpdatesReadBlockedUntilRasterised) {
+  const unsigned seed = testSeed(515);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.7, 0.7), ur(0.0, 0.12);
+  sp::Robot robot;
+  const sp::GridGeometry g = gridFor(robot, 1.5);  // 160 columns: three words of column bits
+  for (sp::CellMode mode : {sp::CellMode::kConservative, sp::CellMode::kCenter}) {
+    sp::CSpaceOptions o;
+    o.mode = mode;
+    sp::ObstacleMap<> lazy, eager;
+    ASSERT_EQ(lazy.configure(robot, g, o), sp::Status::kOk);
+    ASSERT_EQ(eager.configure(robot, g, o), sp::Status::kOk);
+    lazy.setDeferred(true);
+    std::vector<sp::ObstacleId> lazy_ids, eager_ids;
+    std::size_t rasterised_while_pending = 0;
+    for (int step = 0; step < 150; ++step) {
+      const int op = lazy_ids.empty() ? 0 : static_cast<int>(rng() % 4);
+      if (op == 0 && lazy_ids.size() < 10) {
+        const sp::CircleObstacle c{u(rng), u(rng), ur(rng)};
+        sp::ObstacleId a = sp::kNoObstacle, b = sp::kNoObstacle;
+        ASSERT_EQ(lazy.add(c, &a), sp::Status::kOk);
+        ASSERT_EQ(eager.add(c, &b), sp::Status::kOk);
+        lazy_ids.push_back(a);
+        eager_ids.push_back(b);
+      } else if (op == 1) {
+        const std::size_t k = rng() % lazy_ids.size();
+        ASSERT_EQ(lazy.remove(lazy_ids[k]), sp::Status::kOk);
+        ASSERT_EQ(eager.remove(eager_ids[k]), sp::Status::kOk);
+        lazy_ids.erase(lazy_ids.begin() + static_cast<long>(k));
+        eager_ids.erase(eager_ids.begin() + static_cast<long>(k));
+      } else if (op == 2) {
+        const std::size_t k = rng() % lazy_ids.size();
+        const sp::CircleObstacle c{u(rng), u(rng), ur(rng)};
+        ASSERT_EQ(lazy.move(lazy_ids[k], c), sp::Status::kOk);
+        ASSERT_EQ(eager.move(eager_ids[k], c), sp::Status::kOk);
+      } else {
+        // Some of a range, possibly reaching past either end of the grid.
+        const int a = static_cast<int>(rng() % 200) - 20, b = a + static_cast<int>(rng() % 60);
+        const std::size_t before = lazy.pendingColumns();
+        lazy.rasterize(a, b);
+        rasterised_while_pending += before - lazy.pendingColumns();
+        for (int c = std::max(a, 0); c <= std::min(b, g.cols() - 1); ++c) ASSERT_FALSE(lazy.pending(c));
+      }
+      // Checked after only some steps, so that columns are also marked pending and rasterised
+      // again without a read in between (no fence written).
+      if (rng() % 2 == 0) {
+        ASSERT_EQ(deferredMismatch(lazy, eager), "") << "step " << step << " seed " << seed;
+      }
+    }
+    EXPECT_GT(rasterised_while_pending, 100u) << "the sequence must rasterise pending columns";
+    lazy.setDeferred(false);  // rasterises every pending column
+    EXPECT_EQ(lazy.pendingColumns(), 0u);
+    ASSERT_EQ(blockedById(lazy), blockedById(eager)) << "seed " << seed;
+    ASSERT_EQ(borderedMismatch(lazy), "");
+    // Eager again: changes are rasterised at once.
+    ASSERT_EQ(lazy.add(sp::CircleObstacle{0.3, 0.3, 0.05}), sp::Status::kOk);
+    ASSERT_EQ(eager.add(sp::CircleObstacle{0.3, 0.3, 0.05}), sp::Status::kOk);
+    EXPECT_EQ(lazy.pendingColumns(), 0u);
+    ASSERT_EQ(blockedById(lazy), blockedById(eager));
+    lazy.setDeferred(true);
+    ASSERT_EQ(lazy.add(sp::CircleObstacle{-0.3, 0.3, 0.05}), sp::Status::kOk);
+    EXPECT_GT(lazy.pendingColumns(), 0u);
+    lazy.clear();  // nothing pending after clear(), and deferral stays on
+    EXPECT_EQ(lazy.pendingColumns(), 0u);
+    EXPECT_EQ(lazy.blockedCount(), 0u);
+    EXPECT_TRUE(lazy.deferred());
+  }
+}
+
+TEST(ObstacleMap, DeferredCopyReadsPendingColumnsBlocked) {
+  // A copy of a map with pending columns not yet blocked in its bitmaps blocks them in its own
+  // (a const copy, read through const accessors only).
+  sp::Robot robot;
+  const sp::GridGeometry g = gridFor(robot, 3.0);
+  sp::ObstacleMap<> m;
+  ASSERT_EQ(m.configure(robot, g, sp::CSpaceOptions{}), sp::Status::kOk);
+  m.setDeferred(true);
+  ASSERT_EQ(m.add(sp::CircleObstacle{0.35, 0.40, 0.08}), sp::Status::kOk);
+  const sp::ObstacleMap<> copy = m;
+  ASSERT_GT(copy.pendingColumns(), 0u);
+  ASSERT_LT(copy.pendingColumns(), static_cast<std::size_t>(g.cols()));
+  EXPECT_EQ(copy.blockedCount(), copy.pendingColumns() * static_cast<std::size_t>(g.rows()));
+  EXPECT_EQ(borderedMismatch(copy), "");
+  EXPECT_EQ(m.columnsRasterized(), 0u);
+}

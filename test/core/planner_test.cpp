@@ -311,6 +311,102 @@ TEST(Planner, MotionTimeCostEqualsDijkstraWithTheSameCosts) {
   EXPECT_NEAR(t, r.cost, 1e-12);
 }
 
+TEST(Planner, DeferredCSpaceGivesTheEagerResults) {
+  // Deferral on (the default) and off: the same statuses, the same optimal costs, the same
+  // reachable cells after kNoPath, on random scenes and in every search; and the deferred one
+  // must have left columns unrasterised and have had to grow its columns at times.
+  const unsigned seed = testSeed(2718);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.65, 0.65), ur(0.02, 0.1);
+  const sp::Robot robot;
+  std::map<std::string, int> seen;
+  for (int i = 0; i < 150; ++i) {
+    std::vector<sp::CircleObstacle> circles;
+    const int n = 1 + static_cast<int>(rng() % 10);
+    for (int k = 0; k < n; ++k) circles.push_back(sp::CircleObstacle{u(rng), u(rng), ur(rng)});
+    std::uniform_real_distribution<double> uq(robot.limits[0].lower, robot.limits[0].upper);
+    // Half the goals near the start in q1: there the optimal path often leaves the first
+    // columns plan() rasterises, while a dearer one inside them exists.
+    const sp::JointVector start(uq(rng), uq(rng) * 0.999);
+    const double q1 = i % 2 == 0 ? std::clamp(start.x() + 0.1 * uq(rng), robot.limits[0].lower, robot.limits[0].upper)
+                                 : uq(rng);
+    const sp::JointVector goal(q1, uq(rng) * 0.999);
+    const double step = sp::degToRad(i % 3 == 0 ? 0.5 : i % 3 == 1 ? 1.0 : 2.0);
+    for (sp::CellMode mode : {sp::CellMode::kConservative, sp::CellMode::kCenter}) {
+      for (sp::SearchAlgorithm alg : {sp::SearchAlgorithm::kAuto, sp::SearchAlgorithm::kAStar}) {
+        if (mode == sp::CellMode::kCenter && alg == sp::SearchAlgorithm::kAStar) continue;
+        sp::PlannerConfig cfg;
+        cfg.robot = robot;
+        cfg.step = {step, step};
+        cfg.cspace.mode = mode;
+        cfg.search.algorithm = alg;
+        sp::Planner<> lazy, eager;
+        ASSERT_EQ(lazy.configure(cfg), sp::Status::kOk);
+        cfg.deferred_cspace = false;
+        ASSERT_EQ(eager.configure(cfg), sp::Status::kOk);
+        ASSERT_EQ(lazy.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+        ASSERT_EQ(eager.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+        sp::PathResult<> a, b;
+        const sp::Status sa = lazy.plan(start, goal, &a), sb = eager.plan(start, goal, &b);
+        const std::string where = "scene " + std::to_string(i) + " seed " + std::to_string(seed) + " " +
+                                  sp::toString(mode) + " " + sp::toString(alg);
+        ASSERT_EQ(sa, sb) << where;
+        EXPECT_EQ(eager.obstacleMapAsIs().pendingColumns(), 0u);
+        EXPECT_LE(a.searches, 2u) << where;
+        if (sa == sp::Status::kOk) {
+          EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost) << where;
+          EXPECT_EQ(a.start_cell, b.start_cell);
+          EXPECT_EQ(a.goal_cell, b.goal_cell);
+          EXPECT_EQ(b.searches, 1u);
+          if (lazy.obstacleMapAsIs().pendingColumns() > 0) ++seen["ok, columns left pending"];
+          if (a.searches == 2) ++seen["ok, second search"];
+        }
+        if (sa == sp::Status::kNoPath) {
+          EXPECT_EQ(a.reachable_cells, b.reachable_cells) << where;
+          EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u) << "no path is only said after all columns";
+          ++seen["no path"];
+        }
+        // Whatever plan() left pending, obstacles() shows the exact C-space.
+        EXPECT_EQ(blockedById(lazy.obstacles()), blockedById(eager.obstacles())) << where;
+      }
+    }
+  }
+  EXPECT_GT(seen["ok, columns left pending"], 20);
+  EXPECT_GT(seen["ok, second search"], 3);
+  EXPECT_GT(seen["no path"], 3);
+}
+
+TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
+  // 002_link_radii at 0.25 deg: a short motion on a 1200-column grid.
+  sp::Scenario s = loadScenario(std::string(SCARA_PLANNER_SCENARIO_DIR) + "/002_link_radii.yaml");
+  sp::PlannerConfig cfg;
+  cfg.robot = s.robot;
+  cfg.step = {sp::degToRad(0.25), sp::degToRad(0.25)};
+  sp::Planner<> lazy, eager;
+  ASSERT_EQ(lazy.configure(cfg), sp::Status::kOk);
+  cfg.deferred_cspace = false;
+  ASSERT_EQ(eager.configure(cfg), sp::Status::kOk);
+  ASSERT_EQ(lazy.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
+  ASSERT_EQ(eager.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
+  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), 0u);
+  const std::size_t all = eager.obstacleMapAsIs().columnsRasterized();
+  sp::PathResult<> a, b;
+  ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
+  ASSERT_EQ(eager.plan(s.start, *s.goal, &b), sp::Status::kOk);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.searches, 1u);
+  EXPECT_GT(lazy.obstacleMapAsIs().columnsRasterized(), 0u);
+  EXPECT_LT(lazy.obstacleMapAsIs().columnsRasterized(), all / 2);
+  EXPECT_GT(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+  // The same query again: nothing more to rasterise.
+  const std::size_t once = lazy.obstacleMapAsIs().columnsRasterized();
+  ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
+  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), once);
+  // obstacles() completes the C-space: one rasterisation per column and circle in all.
+  EXPECT_EQ(lazy.obstacles().columnsRasterized(), all);
+  EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+}
+
 TEST(Planner, DeterministicAcrossRuns) {
   const sp::Scenario s = loadScenario(std::string(SCARA_PLANNER_SCENARIO_DIR) + "/000_random.yaml");
   const Outcome a = planScenario(s, sp::CellMode::kConservative);
@@ -318,6 +414,36 @@ TEST(Planner, DeterministicAcrossRuns) {
   ASSERT_EQ(a.status, sp::Status::kOk);
   ASSERT_EQ(a.path.cell_ids.size(), b.path.cell_ids.size());
   for (std::size_t i = 0; i < a.path.cell_ids.size(); ++i) EXPECT_EQ(a.path.cell_ids[i], b.path.cell_ids[i]);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Planner, DetourCostIsTheLeastOverTheColumn) {
+  // detail::detourCost against the minimum over every row of the column, for both cost models'
+  // kinds of move costs; and it never decreases away from the two cells' columns (the deferred
+  // plan() relies on both to bound every path through a column it did not rasterise).
+  std::mt19937 rng(testSeed(31));
+  for (int t = 0; t < 400; ++t) {
+    const int cols = 1 + static_cast<int>(rng() % 90), rows = 1 + static_cast<int>(rng() % 90);
+    const double s1 = 0.01 + 0.001 * static_cast<double>(rng() % 100), s2 = 0.01 + 0.001 * static_cast<double>(rng() % 100);
+    const sp::MoveCosts costs = t % 2 == 0 ? sp::MoveCosts{s1, s2, std::hypot(s1, s2)} : sp::MoveCosts{s1, s2, std::max(s1, s2)};
+    const sp::Cell s{static_cast<int>(rng() % cols), static_cast<int>(rng() % rows)};
+    const sp::Cell g{static_cast<int>(rng() % cols), static_cast<int>(rng() % rows)};
+    const sp::detail::OctileHeuristic hs{s.col, s.row, costs.along_q1, costs.along_q2, costs.diagonal};
+    const sp::detail::OctileHeuristic hg{g.col, g.row, costs.along_q1, costs.along_q2, costs.diagonal};
+    std::vector<double> least(static_cast<std::size_t>(cols));
+    for (int c = 0; c < cols; ++c) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int r = 0; r < rows; ++r) best = std::min(best, hs(c, r) + hg(c, r));
+      least[static_cast<std::size_t>(c)] = best;
+      ASSERT_NEAR(sp::detail::detourCost(costs, s, g, c, rows), best, 1e-12) << "trial " << t << " column " << c;
+    }
+    const int lo = std::min(s.col, g.col), hi = std::max(s.col, g.col);
+    for (int c = lo; c > 0; --c) ASSERT_GE(least[static_cast<std::size_t>(c - 1)], least[static_cast<std::size_t>(c)] - 1e-12);
+    for (int c = hi; c + 1 < cols; ++c) ASSERT_GE(least[static_cast<std::size_t>(c + 1)], least[static_cast<std::size_t>(c)] - 1e-12);
+  }
 }
 
 }  // namespace
