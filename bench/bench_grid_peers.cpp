@@ -185,6 +185,10 @@ Json runScaraChild(const Problem& pr, bool quick) {
   Json rows = Json::array();
   const Scenario& s = pr.scenario;
   const PlannerConfig cfg = configOf(s, CellMode::kConservative);
+  // The phases are timed with deferral off, so that the C-space is built in setObstacles and
+  // the search is only the search; end to end is timed both ways (deferral is the default).
+  PlannerConfig eager = cfg;
+  eager.deferred_cspace = false;
   Planner<> planner;
   PathResult<> res;
 
@@ -203,7 +207,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
   hooks.ctx = &clock;
 
   // Warm-up and sizes.
-  if (planner.configure(cfg) != Status::kOk) die(pr, "configure failed");
+  if (planner.configure(eager) != Status::kOk) die(pr, "configure failed");
   const std::size_t cells = planner.grid().cellCount();
   const RepeatPolicy policy = policyFor(cells, quick);
 
@@ -211,7 +215,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
   Status st = Status::kOk;
   auto body = [&]() {
     const auto t0 = Clock::now();
-    Status a = planner.configure(cfg);
+    Status a = planner.configure(eager);
     Status b = planner.setObstacles(s.obstacles.data(), s.obstacles.size());
     const auto t1 = Clock::now();
     st = planner.plan(s.start, *s.goal, &res, hooks);
@@ -226,11 +230,29 @@ Json runScaraChild(const Problem& pr, bool quick) {
   repeat(policy, body);
   for (auto* v : {&cs, &se, &pa, &e2e}) v->erase(v->begin());  // the warm-up
 
+  // End to end as configured by default: setObstacles only marks columns, plan() rasterises
+  // those the query can need.
+  Planner<> lazy;
+  PathResult<> lres;
+  std::size_t lazy_columns = 0;
+  std::vector<double> le2e = repeat(policy, [&]() {
+    const auto t0 = Clock::now();
+    Status a = lazy.configure(cfg);
+    Status b = lazy.setObstacles(s.obstacles.data(), s.obstacles.size());
+    Status c = lazy.plan(s.start, *s.goal, &lres);
+    const auto t1 = Clock::now();
+    if (a != Status::kOk || b != Status::kOk || c != Status::kOk) die(pr, std::string("planning failed: ") + toKey(c));
+    lazy_columns = lazy.obstacleMapAsIs().columnsRasterized();
+    return msBetween(t0, t1);
+  });
+  const std::size_t eager_columns = planner.obstacleMapAsIs().columnsRasterized();
+
   const Stats search = statsOf(se);
   Json r = makeRow(pr, "scara", "cspace");
   setTimes(&r, statsOf(cs));
   r["cells"] = cells;
-  r["note"] = "conservative cells (closed cell collision-free); configure + setObstacles";
+  r["note"] = "conservative cells (closed cell collision-free); configure + setObstacles, deferral off (" +
+              std::to_string(eager_columns) + " columns x circles)";
   rows.push_back(r);
   r = makeRow(pr, "scara", "search");
   setTimes(&r, search);
@@ -248,17 +270,26 @@ Json runScaraChild(const Problem& pr, bool quick) {
   r["note"] = std::to_string(res.waypoints.size()) + " waypoints";
   rows.push_back(r);
   r = makeRow(pr, "scara", "end_to_end");
+  setTimes(&r, statsOf(le2e));
+  r["expanded"] = lres.expanded;
+  r["cost_deg"] = deg(lres.cost);
+  r["length_deg"] = deg(lres.length);
+  r["cells"] = cells;
+  r["note"] = "configure + setObstacles + plan on a reused Planner, default options (deferred C-space: " +
+              std::to_string(lazy_columns) + " of " + std::to_string(eager_columns) + " columns x circles rasterised)";
+  rows.push_back(r);
+  r = makeRow(pr, "scara", "end_to_end_eager");
   setTimes(&r, statsOf(e2e));
   r["expanded"] = res.expanded;
   r["cost_deg"] = deg(res.cost);
   r["length_deg"] = deg(res.length);
   r["cells"] = cells;
-  r["note"] = "C-space + search + path on a configured (reused) Planner";
+  r["note"] = "as end_to_end with deferral off: the sum of the cspace, search and path rows";
   rows.push_back(r);
 
   // The same search with plain A* (SearchAlgorithm::kAStar): every reached cell is expanded.
   {
-    PlannerConfig acfg = cfg;
+    PlannerConfig acfg = eager;
     acfg.search.algorithm = SearchAlgorithm::kAStar;
     Planner<> astar;
     if (astar.configure(acfg) != Status::kOk ||
@@ -349,7 +380,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
       Status b = planner.setObstacles(s.obstacles.data(), s.obstacles.size());
       Status c = planner.plan(s.start, *s.goal, &res);
       const auto t1 = Clock::now();
-      const MapCollisionChecker<ObstacleMap<>> checker(planner.obstacles());
+      const MapCollisionChecker<ObstacleMap<>> checker(planner.obstacleMapAsIs());  // circles only
       Status d = shortenPath(checker, res.waypoints, ShortcutOptions{}, &shortened, &sh_stats);
       const auto t2 = Clock::now();
       Status e = d == Status::kOk ? blendPath(checker, shortened, BlendOptions{}, &blended, &bl_stats) : d;

@@ -230,7 +230,8 @@ int main(int argc, char** argv) {
     Json* ours = find(g, "scara/search");
     if (!ours) continue;
     const double c = num((*ours)["cost_deg"]);
-    for (const char* other : {"boost/search", "dijkstra/search", "scara/end_to_end", "scara/search_astar"}) {
+    for (const char* other : {"boost/search", "dijkstra/search", "scara/end_to_end", "scara/end_to_end_eager",
+                              "scara/end_to_end_paired", "scara/search_astar"}) {
       Json* r = find(g, other);
       if (!r) continue;
       const double oc = num((*r)["cost_deg"]);

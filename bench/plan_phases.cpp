@@ -3,7 +3,9 @@
 // setObstacles and plan separately. Prints the minimum and the median of each over the
 // repetitions; the minimum is the steadier figure on a shared machine.
 //
-//   plan_phases [SCENARIO.yaml | reference] STEP_DEG [REPETITIONS (default 300)]
+//   plan_phases [--eager] [SCENARIO.yaml | reference] STEP_DEG [REPETITIONS (default 300)]
+//
+// --eager turns PlannerConfig::deferred_cspace off: setObstacles rasterises every column.
 //
 // "reference" is the reference case with the first and last cell centres as start and goal,
 // as in scara_bench; a scenario file keeps its own start and goal.
@@ -28,8 +30,13 @@ double least(const std::vector<double>& v) { return *std::min_element(v.begin(),
 }  // namespace
 
 int main(int argc, char** argv) {
+  const bool eager = argc > 1 && std::string(argv[1]) == "--eager";
+  if (eager) {
+    --argc;
+    ++argv;
+  }
   if (argc < 3) {
-    std::fprintf(stderr, "usage: plan_phases SCENARIO.yaml|reference STEP_DEG [REPETITIONS]\n");
+    std::fprintf(stderr, "usage: plan_phases [--eager] SCENARIO.yaml|reference STEP_DEG [REPETITIONS]\n");
     return 2;
   }
   const std::string which = argv[1];
@@ -60,6 +67,7 @@ int main(int argc, char** argv) {
   cfg.robot = s.robot;
   cfg.step = {sp::degToRad(step), sp::degToRad(step)};
   cfg.cspace.clearance = s.clearance;
+  cfg.deferred_cspace = !eager;
   sp::Planner<> planner;
   sp::PathResult<> r;
   std::vector<double> t_cfg, t_obs, t_plan, t_all;
@@ -88,10 +96,12 @@ int main(int argc, char** argv) {
   std::printf("%s @ %g deg: %d cells (%d x %d), %zu expanded (%s), %zu scanned, cost %.6f rad\n", which.c_str(), step,
               static_cast<int>(planner.grid().cellCount()), planner.grid().cols(), planner.grid().rows(), r.expanded,
               sp::toString(r.algorithm), r.scanned, r.cost);
-  // Work of the last repetition: columns x circles rasterised by its setObstacles, row-major
-  // blocks its search filled (each repetition reconfigures, so every one starts from none).
-  std::printf("columns rasterised %zu, row-major 64 x 64 blocks filled %zu of %zu\n",
-              planner.obstacles().columnsRasterized(), planner.workspace().rowBlocksFilled(),
+  // Work of the last repetition: columns x circles rasterised by its setObstacles and plan,
+  // columns it left pending, row-major blocks its search filled (each repetition reconfigures,
+  // so every one starts from none).
+  std::printf("columns rasterised %zu (%zu of %d left pending), row-major 64 x 64 blocks filled %zu of %zu\n",
+              planner.obstacleMapAsIs().columnsRasterized(), planner.obstacleMapAsIs().pendingColumns(),
+              planner.grid().cols(), planner.workspace().rowBlocksFilled(),
               static_cast<std::size_t>((planner.grid().cols() + 63) / 64) * ((planner.grid().rows() + 63) / 64));
   std::printf("%-14s %10s %10s\n", "phase", "min ms", "median ms");
   const char* names[] = {"configure", "setObstacles", "plan", "end to end"};

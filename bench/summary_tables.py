@@ -32,7 +32,7 @@ def main():
 
     print("| problem @ step | cells | C-space ms (conservative / centre / per-cell) | search ms: ours (jump points) / "
           "ours A* / Boost / flood fill | expanded: jump points / A* / Boost | Boost / ours | Boost / ours A* | "
-          "end to end ms | pipeline ms | peak RSS MB (reused / fresh) | cost deg | grid / shortened length deg |")
+          "end to end ms (default / deferral off) | pipeline ms | peak RSS MB (reused / fresh) | cost deg | grid / shortened length deg |")
     print("|---|---:|---|---|---|---:|---:|---:|---:|---|---:|---|")
     for key in order:
         g = groups[key]
@@ -45,14 +45,14 @@ def main():
         fresh = g.get("scara/end_to_end_fresh", {})
         sh = g.get("scara/shorten", {})
         rss = lambda r: f(r.get("peak_rss_kb") / 1024.0, "%.1f") if r.get("peak_rss_kb") else "-"
-        print("| %s @ %g | %s | %s / %s / %s | %s / %s / %s / %s | %s / %s / %s | %s | %s | %s | %s | %s / %s | %s | %s / %s |" % (
+        print("| %s @ %g | %s | %s / %s / %s | %s / %s / %s / %s | %s / %s / %s | %s | %s | %s / %s | %s | %s / %s | %s | %s / %s |" % (
             key[0], key[1], s.get("cells", "-"),
             f(med(g, "scara/cspace")), f(med(g, "scara/cspace_center")), f(med(g, "boost/cspace_per_cell")),
             f(ours), f(astar), f(b), f(med(g, "flood_fill/sweep")),
             s.get("expanded", "-"), g.get("scara/search_astar", {}).get("expanded", "-"),
             g.get("boost/search", {}).get("expanded", "-"),
             f(b / ours if b and ours else None, "%.1f"), f(b / astar if b and astar else None, "%.2f"),
-            f(med(g, "scara/end_to_end")), f(med(g, "scara/pipeline")), rss(e2e), rss(fresh),
+            f(med(g, "scara/end_to_end")), f(med(g, "scara/end_to_end_eager")), f(med(g, "scara/pipeline")), rss(e2e), rss(fresh),
             f(s.get("cost_deg"), "%.3f"), f(e2e.get("length_deg"), "%.2f"), f(sh.get("length_deg"), "%.2f")))
 
     print()
