@@ -93,9 +93,9 @@ int main(int argc, char** argv) {
     t_plan.push_back(ms(t2, t3));
     t_all.push_back(ms(t0, t3));
   }
-  std::printf("%s @ %g deg: %d cells (%d x %d), %zu expanded (%s), %zu scanned, cost %.6f rad\n", which.c_str(), step,
+  std::printf("%s @ %g deg: %d cells (%d x %d), %zu expanded (%s, %zu searches), %zu scanned, cost %.6f rad\n", which.c_str(), step,
               static_cast<int>(planner.grid().cellCount()), planner.grid().cols(), planner.grid().rows(), r.expanded,
-              sp::toString(r.algorithm), r.scanned, r.cost);
+              sp::toString(r.algorithm), r.searches, r.scanned, r.cost);
   // Work of the last repetition: columns x circles rasterised by its setObstacles and plan,
   // columns it left pending, row-major blocks its search filled (each repetition reconfigures,
   // so every one starts from none).

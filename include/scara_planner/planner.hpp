@@ -165,7 +165,8 @@ class Planner {
   ///
   /// With deferral (PlannerConfig::deferred_cspace), pending columns read as blocked, so a
   /// search never enters one. plan() first rasterises the columns of the start and goal cells,
-  /// those between them and a margin; a path found then is optimal if every path through a
+  /// those between them and a margin (all columns if that is half of them or more); a path
+  /// found then is optimal if every path through a
   /// pending column costs more, which the obstacle-free cost via the nearest pending column
   /// either side bounds (detail::OctileHeuristic: exact on a free grid). Otherwise it rasterises every
   /// column that bound does not rule out (all of them after kNoPath) and searches again; the
@@ -273,7 +274,8 @@ class Planner {
 
   /// With deferral: rasterises the columns of every cell the start and the goal may be
   /// placed in, those between them, and a margin either side of a sixteenth of that span
-  /// plus eight columns, so that a path with a small detour needs no second search.
+  /// plus eight columns, so that a path with a small detour needs no second search; every
+  /// column when those are half of them or more.
   void rasterizeEndpointColumns(const JointVector& start, const JointVector& goal) {
     if (map_.pendingColumns() == 0) return;
     const GridGeometry& grid = map_.grid();
@@ -288,7 +290,12 @@ class Planner {
     }
     if (last < first) return;
     const int margin = 8 + (last - first) / 16;
-    map_.rasterize(first - margin, last + margin);
+    first = std::max(first - margin, 0);
+    last = std::min(last + margin, grid.cols() - 1);
+    // Where that is half the grid or more, a second search would cost more than the columns
+    // left out save: all of them.
+    if (2 * (last - first + 1) >= grid.cols()) map_.rasterizeAll();
+    else map_.rasterize(first, last);
   }
 
   /// Appends q unless it repeats the last waypoint (within kSamePoint rad, far below any grid
