@@ -63,6 +63,9 @@ class ObstacleMap {
           std::fabs(grid.upper(k) - robot.limits[k].upper) > tol)
         return Status::kInvalidGrid;
     }
+    // The same layout as before: the bitmaps need only their written columns cleared.
+    const bool same_layout = layout_valid_ && grid.cols() == grid_.cols() && grid.rows() == grid_.rows();
+    layout_valid_ = false;
     const std::size_t words = (grid.cellCount() + 63) / 64;
     const std::size_t bordered_words =
         detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
@@ -79,9 +82,9 @@ class ObstacleMap {
     free_slots_.clear();
     active_count_ = 0;
     columns_rasterized_ = 0;
-    empty_ = false;
     configured_ = true;
-    clearBitmaps();
+    clearBitmaps(!same_layout);
+    layout_valid_ = true;
     ++revision_;
     return Status::kOk;
   }
@@ -351,20 +354,34 @@ class ObstacleMap {
     std::memset(set->data(), 0, set->size() * sizeof(std::uint64_t));
   }
 
-  /// Frees every cell of both bitmaps (no-op when nothing was set since the last time); no
-  /// column is pending after it.
-  void clearBitmaps() {
+  /// Frees every cell of both bitmaps and the band summary; no column is pending after it.
+  /// `whole`: every word, and the bordered copy's border set (a new layout); otherwise only
+  /// the columns written since the last time (none when empty_).
+  void clearBitmaps(bool whole = false) {
     if (pending_count_ != 0) {
       zero(&pending_);
       zero(&fenced_);
       pending_count_ = unfenced_count_ = 0;
     }
-    if (empty_ || bits_.size() == 0) return;
-    zero(&dirty_);
-    std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
-    std::memset(bordered_.data(), 0, bordered_.size() * sizeof(std::uint64_t));
+    if (whole) {
+      std::memset(bits_.data(), 0, bits_.size() * sizeof(std::uint64_t));
+      std::memset(bordered_.data(), 0, bordered_.size() * sizeof(std::uint64_t));
+      detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
+    } else {
+      if (empty_) return;
+      const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+      const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
+      for (std::size_t k = 0; k < dirty_.size(); ++k) {
+        for (std::uint64_t w = dirty_[k]; w != 0; w &= w - 1) {
+          const std::size_t col = k * 64 + static_cast<std::size_t>(__builtin_ctzll(w));
+          detail::clearBitRange(bits_.data(), col * n2, col * n2 + n2 - 1);
+          const std::size_t at = static_cast<std::size_t>(b.at(static_cast<int>(col), 0));
+          detail::clearBitRange(bordered_.data(), at, at + n2 - 1);
+        }
+      }
+    }
     std::memset(bands_.data(), 0, bands_.size() * sizeof(std::uint64_t));
-    detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
+    zero(&dirty_);
     empty_ = true;
   }
 
@@ -545,6 +562,7 @@ class ObstacleMap {
   std::size_t active_count_ = 0;
   std::size_t columns_rasterized_ = 0;
   std::uint64_t revision_ = 0;
+  bool layout_valid_ = false;  // the bitmaps are in grid_'s layout, clear but for dirty_ columns
   mutable bool empty_ = false;  // both bitmaps (and the band summary) known to hold no blocked cell
   bool deferred_ = false;
   bool configured_ = false;

@@ -249,6 +249,18 @@ TEST(ObstacleMap, DeferredUpdatesReadBlockedUntilRasterised) {
     EXPECT_EQ(lazy.pendingColumns(), 0u);
     EXPECT_EQ(lazy.blockedCount(), 0u);
     EXPECT_TRUE(lazy.deferred());
+    // configure() of the same layout clears only the columns written; of another, all words.
+    const sp::GridGeometry other = gridFor(robot, 2.5);
+    for (const sp::GridGeometry* grid : {&g, &other, &other, &g}) {
+      ASSERT_EQ(lazy.add(sp::CircleObstacle{-0.3, 0.3, 0.05}), sp::Status::kOk);
+      ASSERT_EQ(lazy.add(sp::CircleObstacle{0.2, -0.4, 0.2}), sp::Status::kOk);
+      lazy.rasterize(0, 20);
+      ASSERT_GT(lazy.blockedCount(), 0u);
+      ASSERT_EQ(lazy.configure(robot, *grid, o), sp::Status::kOk);
+      EXPECT_EQ(lazy.blockedCount(), 0u);
+      EXPECT_EQ(borderedMismatch(lazy), "");
+      lazy.setDeferred(true);
+    }
   }
 }
 
