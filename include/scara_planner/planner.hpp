@@ -145,9 +145,12 @@ class Planner {
     map_.rasterizeAll();
     return map_;
   }
-  /// The map as it stands, pending columns (read as blocked) included: for looking at what
-  /// deferral left undone (pendingColumns(), columnsRasterized()) without doing it.
+  /// The map as it stands, pending columns (read as blocked) included: for what needs only the
+  /// circles (collision checks, add / move / remove, which deferral marks for the next plan())
+  /// or looks at what deferral left undone (pendingColumns(), columnsRasterized()), without
+  /// rasterising anything first.
   const Map& obstacleMapAsIs() const { return map_; }
+  Map& obstacleMapAsIs() { return map_; }
 
   /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping).
   /// See ObstacleMap::assign.

@@ -284,7 +284,7 @@ void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPt
 }
 
 sp::Status PlannerRos::applyObstacles(const std::vector<sp::CircleObstacle>& circles) {
-  auto& map = planner_.obstacles();
+  auto& map = planner_.obstacleMapAsIs();  // changes only: nothing to rasterise first
   auto same = [](const sp::CircleObstacle& a, const sp::CircleObstacle& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; };
   // A few circles moved (the usual sensor update): move only those, which re-rasterises (with
   // the default deferral: marks for the next plan) only their columns. Otherwise rebuild.

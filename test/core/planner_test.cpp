@@ -405,6 +405,18 @@ TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
   // obstacles() completes the C-space: one rasterisation per column and circle in all.
   EXPECT_EQ(lazy.obstacles().columnsRasterized(), all);
   EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+  // A change through obstacleMapAsIs() is deferred too: nothing rasterised until plan(), which
+  // then agrees with the eager planner after the same change.
+  sp::CircleObstacle moved = s.obstacles[0];
+  moved.x += 0.02;
+  ASSERT_EQ(lazy.obstacleMapAsIs().move(0, moved), sp::Status::kOk);
+  ASSERT_EQ(eager.obstacles().move(0, moved), sp::Status::kOk);
+  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), all);
+  EXPECT_GT(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+  ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
+  ASSERT_EQ(eager.plan(s.start, *s.goal, &b), sp::Status::kOk);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(blockedById(lazy.obstacles()), blockedById(eager.obstacles()));
 }
 
 TEST(Planner, DeterministicAcrossRuns) {
