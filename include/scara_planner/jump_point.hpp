@@ -215,14 +215,14 @@ struct GuardedPos {
   int col, row;
 };
 
-/// Bits s .. s + 63 of the 128-bit value hi:lo (s in 0 .. 64).
+/// Bits s .. s + 63 of the 128-bit value hi:lo, for s in 0 .. 63, with plain 64-bit shifts
+/// (no shift reaches 64, so no count needs a test: a 128-bit shift would need one).
 inline std::uint64_t funnel(std::uint64_t lo, std::uint64_t hi, int s) {
-#if defined(__SIZEOF_INT128__)
-  __extension__ typedef unsigned __int128 U128;  // __extension__: no -Wpedantic warning
-  return static_cast<std::uint64_t>(((static_cast<U128>(hi) << 64) | lo) >> s);
-#else
-  return s == 0 ? lo : (s == 64 ? hi : (lo >> s) | (hi << (64 - s)));
-#endif
+  return (lo >> s) | ((hi << 1) << (63 - s));
+}
+/// Bits s + 1 .. s + 64 of hi:lo, for s in 0 .. 63.
+inline std::uint64_t funnelNext(std::uint64_t lo, std::uint64_t hi, int s) {
+  return ((lo >> 1) >> s) | (hi << (63 - s));
 }
 
 /// A 64-bit window of a bit array and the one a bit above it, from the two words holding
@@ -240,7 +240,7 @@ struct LineWords {
     hi = w[k + 1];
   }
   /// Bits bit + extra .. bit + extra + 63 (extra 0 or 1).
-  std::uint64_t bits(int extra) const { return funnel(lo, hi, s + extra); }
+  std::uint64_t bits(int extra) const { return extra == 0 ? funnel(lo, hi, s) : funnelNext(lo, hi, s); }
   void up() {
     lo = hi;
     hi = w[++k + 1];

@@ -339,6 +339,24 @@ TEST(JumpPoint, TransposeIsABitMatrixTranspose) {
     for (int c = 0; c < 64; ++c) ASSERT_EQ((a[r] >> c) & 1u, (orig[c] >> r) & 1u) << r << "," << c;
 }
 
+TEST(JumpPoint, FunnelShiftsReadThe128BitWindow) {
+  // funnel / funnelNext against bit-by-bit reads of hi:lo, at every offset.
+  std::mt19937_64 rng(7);
+  for (int t = 0; t < 50; ++t) {
+    const std::uint64_t lo = rng(), hi = t == 0 ? ~0ull : rng();
+    auto bit = [&](int i) -> std::uint64_t { return i < 64 ? (lo >> i) & 1u : (hi >> (i - 64)) & 1u; };
+    for (int s = 0; s < 64; ++s) {
+      std::uint64_t want0 = 0, want1 = 0;
+      for (int i = 0; i < 64; ++i) {
+        want0 |= bit(s + i) << i;
+        want1 |= bit(s + 1 + i) << i;
+      }
+      ASSERT_EQ(sp::detail::funnel(lo, hi, s), want0) << "offset " << s;
+      ASSERT_EQ(sp::detail::funnelNext(lo, hi, s), want1) << "offset " << s;
+    }
+  }
+}
+
 TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
   // Each size is built several times over the same words, as a reused workspace does: fresh
   // (zeroed) words, then C-spaces whose blocks are partly all free, all blocked or mixed (a
