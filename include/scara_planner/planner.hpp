@@ -168,13 +168,13 @@ class Planner {
   ///
   /// With deferral (PlannerConfig::deferred_cspace), pending columns read as blocked, so a
   /// search never enters one. plan() first rasterises the columns of the start and goal cells,
-  /// those between them and a margin (all columns if that is half of them or more); a path
-  /// found then is optimal if every path through a
-  /// pending column costs more, which the obstacle-free cost via the nearest pending column
-  /// either side bounds (detail::OctileHeuristic: exact on a free grid). Otherwise it rasterises every
-  /// column that bound does not rule out (all of them after kNoPath) and searches again; the
-  /// second result is then optimal (a third search after all columns only if rounding made
-  /// the bound fail again). expanded and scanned count every search, searches says how many.
+  /// those between them and a margin (all columns if that is half of them or more). A path
+  /// found then is optimal if every path through a pending column costs more, which
+  /// detail::detourCost of the nearest pending column either side bounds (the octile
+  /// heuristic is exact on a free grid). Otherwise plan() rasterises every column that bound
+  /// does not rule out (all of them after kNoPath) and searches again; the second result is
+  /// then optimal (a third search, after all columns, only if rounding made the bound fail
+  /// again). expanded and scanned count every search; searches says how many ran.
   [[nodiscard]] Status plan(const JointVector& start, const JointVector& goal, Result* out,
                             const PlanHooks& hooks = PlanHooks{}) {
     out->waypoints.clear();
