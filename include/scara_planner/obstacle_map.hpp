@@ -369,16 +369,9 @@ class ObstacleMap {
       detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
     } else {
       if (empty_) return;
-      const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
-      const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
-      for (std::size_t k = 0; k < dirty_.size(); ++k) {
-        for (std::uint64_t w = dirty_[k]; w != 0; w &= w - 1) {
-          const std::size_t col = k * 64 + static_cast<std::size_t>(__builtin_ctzll(w));
-          detail::clearBitRange(bits_.data(), col * n2, col * n2 + n2 - 1);
-          const std::size_t at = static_cast<std::size_t>(b.at(static_cast<int>(col), 0));
-          detail::clearBitRange(bordered_.data(), at, at + n2 - 1);
-        }
-      }
+      for (std::size_t k = 0; k < dirty_.size(); ++k)
+        for (std::uint64_t w = dirty_[k]; w != 0; w &= w - 1)
+          clearColumnBits(static_cast<int>(k * 64) + __builtin_ctzll(w));
     }
     std::memset(bands_.data(), 0, bands_.size() * sizeof(std::uint64_t));
     zero(&dirty_);
@@ -530,15 +523,21 @@ class ObstacleMap {
     });
   }
 
+  /// Frees the cells of one column in both bitmaps (not in the band summary; dirty_ as it was).
+  void clearColumnBits(int col) {
+    const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+    const std::size_t base = static_cast<std::size_t>(col) * n2;
+    detail::clearBitRange(bits_.data(), base, base + n2 - 1);
+    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
+    const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
+    detail::clearBitRange(bordered_.data(), at, at + n2 - 1);
+  }
+
   /// Frees every cell of one column (nothing to do if none was written since the last time).
   void clearColumn(int col) {
     if (!testColumn(dirty_, col)) return;
     resetColumn(&dirty_, col);
-    const std::size_t base = static_cast<std::size_t>(col) * static_cast<std::size_t>(grid_.rows());
-    detail::clearBitRange(bits_.data(), base, base + grid_.rows() - 1);
-    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(grid_.rows()) + 2};
-    const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
-    detail::clearBitRange(bordered_.data(), at, at + grid_.rows() - 1);
+    clearColumnBits(col);
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
     for (std::size_t k = static_cast<std::size_t>(col >> 6); k < bands_.size(); k += block_cols)
       bands_[k] &= ~(1ull << (col & 63));
