@@ -85,21 +85,29 @@ class OpenList;
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
   return (blockCount(cols, rows) + 63) / 64;
 }
-/// What GuardedBits needs when the caller has the column-major copy: the row-major copy and
-/// three bits per block (filled; cells possibly not all free; cells all blocked).
+/// The two block summaries that let runs skip free blocks unread: per 64-row band one bit per
+/// block column, per block column one bit per band (set: the block holds a blocked cell).
+constexpr std::size_t skipWords(std::size_t cols, std::size_t rows) {
+  return ((rows + 63) / 64) * ((blockColumns(cols) + 63) / 64) + blockColumns(cols) * (((rows + 63) / 64 + 63) / 64);
+}
+/// What GuardedBits needs when the caller has the column-major copy: the row-major copy,
+/// three bits per block (filled; cells possibly not all free; cells all blocked) and the
+/// block summaries.
 constexpr std::size_t guardedRowWords(std::size_t cols, std::size_t rows) {
-  return guardedWords(cols, rows) + 3 * filledBlockWords(cols, rows);
+  return guardedWords(cols, rows) + 3 * filledBlockWords(cols, rows) + skipWords(cols, rows);
 }
 /// Everything GuardedBits needs with its own column-major copy (after the above).
 constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
   return guardedRowWords(cols, rows) + guardedWords(cols, rows);
 }
 /// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
-/// (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1, three bits each.
+/// B = (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1, three bits
+/// each; the summaries at most 2 (B / 64 + 1) + bands + block columns words, and bands +
+/// block columns <= (cols + rows) / 64 + 2 <= (max_cells + 1) / 64 + 2.
 constexpr std::size_t guardedCapacity(std::size_t max_cells) {
   return max_cells == 0 ? 0
                         : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) +
-                              3 * ((max_cells / 4096 + max_cells / 32 + 64) / 64 + 1);
+                              5 * ((max_cells / 4096 + max_cells / 32 + 64) / 64 + 1) + (max_cells + 1) / 64 + 2;
 }
 }  // namespace detail
 

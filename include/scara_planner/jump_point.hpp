@@ -4,7 +4,8 @@
 // It applies where every move between free neighbours is allowed (conservative cells with
 // corner cutting) and the move costs satisfy max(along_q1, along_q2) <= diagonal <=
 // along_q1 + along_q2, which the pruning rules rely on. Straight runs are scanned 64 cells per
-// step on two bordered copies of the bit-packed C-space, one per axis.
+// step on two bordered copies of the bit-packed C-space, one per axis, and jump unread over
+// the 64 x 64 blocks that hold no blocked cell (two block summaries, one per axis).
 #pragma once
 
 #include <cstdint>
@@ -87,13 +88,18 @@ class GuardedBits {
     filled_ = words + per_;
     dirty_ = filled_ + block_words_;
     ones_ = dirty_ + block_words_;
+    bands_n_ = (rows + 63) / 64;
+    band_skip_words_ = (block_cols_ + 63) / 64;
+    col_skip_words_ = (bands_n_ + 63) / 64;
+    band_skip_ = ones_ + block_words_;
+    col_skip_ = band_skip_ + static_cast<std::size_t>(bands_n_) * static_cast<std::size_t>(band_skip_words_);
     col_w_ = words + guardedRowWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     by_col_ = BorderedBits{own_col_ ? col_w_ : by_col, static_cast<std::int64_t>(rows) + 2};
     by_row_ = BorderedBits{row_w_, static_cast<std::int64_t>(cols) + 2};
   }
 
   /// Copies the C-space column-major (unless the caller's copy is used), sets the row-major
-  /// border and marks every row-major block unfilled. row_words_known: the row-major words
+  /// border, marks every row-major block unfilled and builds the block summaries. row_words_known: the row-major words
   /// hold what the block bits say (zero since allocation, or left by an earlier GuardedBits
   /// over the same words and grid size); otherwise every block is taken to hold anything.
   /// row_border_set: such an earlier GuardedBits set the row-major border (nothing else
@@ -112,6 +118,7 @@ class GuardedBits {
       std::memset(dirty_, 0xFF, block_words_ * sizeof(std::uint64_t));
       std::memset(ones_, 0, block_words_ * sizeof(std::uint64_t));
     }
+    buildSummaries();
   }
 
   /// Fills the row-major blocks holding rows [row_lo, row_hi] x columns [col_lo, col_hi]
@@ -146,6 +153,55 @@ class GuardedBits {
     }
   }
 
+  /// The block summaries' groups for a run along line `line` of the row-major copy (kRows:
+  /// the bands holding rows line - 1 .. line + 1) or of the column-major copy (the block
+  /// columns holding columns line - 1 .. line + 1), clamped to the grid.
+  template <bool kRows>
+  void groupsAround(int line, int* lo, int* hi) const {
+    const int last = (kRows ? rows_ : cols_) - 1;
+    *lo = (line - 1 < 0 ? 0 : line - 1) >> 6;
+    *hi = (line + 1 > last ? last : line + 1) >> 6;
+  }
+  /// For a run towards higher minor coordinates over the lines of groups lo .. hi (from
+  /// groupsAround<kRows>()): the least minor coordinate >= m in a block of those groups that
+  /// holds a blocked cell, or the line's length when there is none. No cell of the run's line
+  /// or the two beside it is blocked from m up to there, so the run has no forced neighbour
+  /// and no blocked cell before it.
+  template <bool kRows>
+  int nextBusy(int lo, int hi, int m) const {
+    const std::uint64_t* sum = kRows ? band_skip_ : col_skip_;
+    const int per = kRows ? band_skip_words_ : col_skip_words_;
+    const int b = m >> 6;
+    std::uint64_t mask = ~0ull << (b & 63);
+    for (int w = b >> 6; w < per; ++w, mask = ~0ull) {
+      const std::uint64_t v = (sum[lo * per + w] | sum[hi * per + w]) & mask;
+      if (v != 0) {
+        const int at = 64 * (64 * w + __builtin_ctzll(v));
+        return at > m ? at : m;
+      }
+    }
+    return kRows ? cols_ : rows_;
+  }
+  /// The mirror image for a run towards lower minor coordinates: the greatest minor
+  /// coordinate <= m in such a block, or -1.
+  template <bool kRows>
+  int prevBusy(int lo, int hi, int m) const {
+    const std::uint64_t* sum = kRows ? band_skip_ : col_skip_;
+    const int per = kRows ? band_skip_words_ : col_skip_words_;
+    const int b = m >> 6;
+    std::uint64_t mask = ~0ull >> (63 - (b & 63));
+    for (int w = b >> 6; w >= 0; --w, mask = ~0ull) {
+      const std::uint64_t v = (sum[lo * per + w] | sum[hi * per + w]) & mask;
+      if (v != 0) {
+        const int at = 64 * (64 * w + 63 - __builtin_clzll(v)) + 63;
+        return at < m ? at : m;
+      }
+    }
+    return -1;
+  }
+
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
   const BorderedBits& byCol() const { return by_col_; }
   const BorderedBits& byRow() const { return by_row_; }
   std::int64_t at(int col, int row) const { return by_col_.at(col, row); }
@@ -192,6 +248,33 @@ class GuardedBits {
     filled_[w] |= bit;
   }
 
+  /// Sets the block summaries: a block holds a blocked cell when the caller's band summary
+  /// says so or, without one, when its column-major words say so.
+  void buildSummaries() {
+    std::memset(band_skip_, 0,
+                (static_cast<std::size_t>(bands_n_) * static_cast<std::size_t>(band_skip_words_) +
+                 static_cast<std::size_t>(block_cols_) * static_cast<std::size_t>(col_skip_words_)) *
+                    sizeof(std::uint64_t));
+    for (int band = 0; band < bands_n_; ++band) {
+      const int r0 = 64 * band;
+      const std::uint64_t row_mask = lowBits(rows_ - r0 < 64 ? rows_ - r0 : 64);
+      for (int bc = 0; bc < block_cols_; ++bc) {
+        bool busy;
+        if (bands_ != nullptr) {
+          busy = bands_[static_cast<std::int64_t>(band) * block_cols_ + bc] != 0;
+        } else {
+          std::uint64_t any = 0;
+          const int c_end = 64 * bc + 64 < cols_ ? 64 * bc + 64 : cols_;
+          for (int c = 64 * bc; c < c_end; ++c) any |= by_col_.load(by_col_.at(c, r0)) & row_mask;
+          busy = any != 0;
+        }
+        if (!busy) continue;
+        band_skip_[band * band_skip_words_ + (bc >> 6)] |= 1ull << (bc & 63);
+        col_skip_[bc * col_skip_words_ + (band >> 6)] |= 1ull << (band & 63);
+      }
+    }
+  }
+
   BorderedBits by_col_, by_row_;
   std::uint64_t* col_w_ = nullptr;   // the own column-major copy (unused with the caller's)
   std::uint64_t* row_w_ = nullptr;   // the row-major copy
@@ -201,6 +284,11 @@ class GuardedBits {
   std::uint64_t* dirty_ = nullptr;
   std::uint64_t* ones_ = nullptr;
   std::size_t block_words_ = 0;  // words of each of the three
+  // The block summaries (see buildSummaries()): per band band_skip_words_ words over the block
+  // columns, then per block column col_skip_words_ words over the bands.
+  std::uint64_t* band_skip_ = nullptr;
+  std::uint64_t* col_skip_ = nullptr;
+  int bands_n_ = 0, band_skip_words_ = 0, col_skip_words_ = 0;
   const std::uint64_t* src_;
   const std::uint64_t* bands_;  // the caller's block summary (indexed like the block bits), or null
   std::size_t per_ = 0;  // words of one copy
@@ -273,9 +361,10 @@ class Jumper {
   /// A straight run towards higher indices of a copy, 64 cells per step, from bit i (cell
   /// (line, minor) of that copy). A cell is a jump point when it is the goal or has a forced
   /// neighbour: a blocked cell beside it (in the adjacent line) whose next cell along the run
-  /// is free. kRows: the row-major copy, whose blocks are filled on the way (so its words are
-  /// read afresh after each fill); the column-major copy is complete, and each window reads one
-  /// new word per line.
+  /// is free. Where the block summaries show the three lines free the run jumps to the next
+  /// block that is not, unread. kRows: the row-major copy, whose blocks are filled on the way
+  /// (so its words are read afresh after each fill); the column-major copy is complete, and
+  /// each window reads one new word per line.
   template <bool kRows>
   std::uint32_t forward(const BorderedBits& b, std::int64_t i, std::int64_t goal, std::size_t* scanned, int line,
                         int minor) const {
@@ -283,14 +372,36 @@ class Jumper {
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
     int m = minor + 1;       // its minor coordinate
     LineWords c, l, r;       // the run's line and the two beside it, windows at j, j - s, j + s
-    int band_lo = 0, band_hi = 0;
+    int band_lo = 0, band_hi = 0, group_lo = 0, group_hi = 0;
     if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
+    b_->groupsAround<kRows>(line, &group_lo, &group_hi);
+    const int length = kRows ? b_->cols() : b_->rows();
+    bool fresh = true;  // the windows must be loaded (first, or after a skip)
     for (std::uint32_t k0 = 1;; j += 64, k0 += 64, m += 64) {
-      if (kRows || k0 == 1) {
+      if (m < length) {
+        const int busy = b_->nextBusy<kRows>(group_lo, group_hi, m);
+        if (busy > m) {  // cells m .. busy - 1 hold no event but perhaps the goal
+          const std::int64_t dg = goal - j;
+          if (dg >= 0 && dg < busy - m) {
+            *scanned += static_cast<std::size_t>(k0) + static_cast<std::size_t>(dg);
+            return k0 + static_cast<std::uint32_t>(dg);
+          }
+          const std::uint32_t skip = static_cast<std::uint32_t>(busy - m);
+          if (busy >= length) {  // on to the border
+            *scanned += static_cast<std::size_t>(k0) + skip;
+            return 0;
+          }
+          j += skip;
+          k0 += skip;
+          m = busy;
+          fresh = true;
+        }
+      }
+      if (kRows || fresh) {
         // A window reads columns m .. m + 64; the one before read up to m, so after the first
         // only the blocks holding column m + 64 can be new.
         if (kRows) {
-          if (k0 == 1)
+          if (fresh)
             b_->ensureRows(line - 1, line + 1, m, m + 64);
           else
             b_->ensureColumn(band_lo, band_hi, m + 64);
@@ -298,6 +409,7 @@ class Jumper {
         c.set(b.w, j);
         l.set(b.w, j - s);
         r.set(b.w, j + s);
+        fresh = false;
       } else {
         c.up();
         l.up();
@@ -324,13 +436,34 @@ class Jumper {
     // Windows at lo = j - 63: the run's line at lo, the lines beside it one bit lower
     // (lo - s - 1, lo + s - 1), so that bits(1) is the cell beside and bits(0) the one before it.
     LineWords c, l, r;
-    int band_lo = 0, band_hi = 0;
+    int band_lo = 0, band_hi = 0, group_lo = 0, group_hi = 0;
     if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
+    b_->groupsAround<kRows>(line, &group_lo, &group_hi);
+    bool fresh = true;
     for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
+      if (m >= 0) {
+        const int busy = b_->prevBusy<kRows>(group_lo, group_hi, m);
+        if (busy < m) {  // cells busy + 1 .. m hold no event but perhaps the goal
+          const std::int64_t dg = j - goal;
+          if (dg >= 0 && dg < m - busy) {
+            *scanned += static_cast<std::size_t>(k0) + static_cast<std::size_t>(dg);
+            return k0 + static_cast<std::uint32_t>(dg);
+          }
+          const std::uint32_t skip = static_cast<std::uint32_t>(m - busy);
+          if (busy < 0) {  // on to the border
+            *scanned += static_cast<std::size_t>(k0) + skip;
+            return 0;
+          }
+          j -= skip;
+          k0 += skip;
+          m = busy;
+          fresh = true;
+        }
+      }
       const std::int64_t lo = j - 63;
-      if (kRows || k0 == 1) {
+      if (kRows || fresh) {
         if (kRows) {  // columns m - 64 .. m; after the first window only m - 64 can be new
-          if (k0 == 1)
+          if (fresh)
             b_->ensureRows(line - 1, line + 1, m - 64, m);
           else
             b_->ensureColumn(band_lo, band_hi, m - 64);
@@ -338,6 +471,7 @@ class Jumper {
         c.set(b.w, lo);
         l.set(b.w, lo - s - 1);
         r.set(b.w, lo + s - 1);
+        fresh = false;
       } else {
         c.down();
         l.down();

@@ -243,6 +243,161 @@ TEST(JumpPoint, LargeOpenGridsScanAcrossWordBoundaries) {
   }
 }
 
+/// The bordered column-major copy and the band summary of a BitGrid, as ObstacleMap keeps
+/// them (borderedBits(), columnBands()), for the overload that scans the caller's copy.
+struct CallerCopies {
+  std::vector<std::uint64_t> bordered, bands;
+  explicit CallerCopies(const BitGrid& g) {
+    const int cols = g.geometry.cols(), rows = g.geometry.rows();
+    const sp::detail::BorderedBits b{nullptr, rows + 2};
+    bordered.assign(sp::detail::guardedWords(cols, rows), 0);
+    bands.assign(sp::detail::blockCount(cols, rows), 0);
+    for (int c = -1; c <= cols; ++c) {
+      for (int r = -1; r <= rows; ++r) {
+        const bool inside = c >= 0 && c < cols && r >= 0 && r < rows;
+        if (inside && !g.blocked(g.geometry.index(sp::Cell{c, r}))) continue;
+        const std::int64_t i = b.at(c, r);
+        bordered[static_cast<std::size_t>(i >> 6)] |= 1ull << (i & 63);
+        if (inside)
+          bands[static_cast<std::size_t>(r / 64) * sp::detail::blockColumns(cols) + static_cast<std::size_t>(c / 64)] |=
+              1ull << (c % 64);
+      }
+    }
+  }
+};
+
+/// Large grids holding a few small obstacles, most 64 x 64 blocks free: runs skip the free
+/// blocks unread, so obstacles sit at block edges (columns and rows 63, 64 of a block), and
+/// goals on the lines runs skip along.
+BitGrid sparseGrid(std::mt19937& rng) {
+  const int sizes[] = {65, 127, 128, 129, 200, 257, 330};
+  const int cols = sizes[rng() % 7], rows = sizes[rng() % 7];
+  BitGrid g(cols, rows);
+  const int pieces = static_cast<int>(rng() % 7);
+  for (int k = 0; k < pieces; ++k) {
+    auto near_edge = [&rng](int n) {
+      const int at = 64 * static_cast<int>(rng() % static_cast<unsigned>((n + 63) / 64)) +
+                     static_cast<int>(rng() % 5) - 2;  // 62 .. 66 of a block pair
+      return at < 0 ? 0 : (at >= n ? n - 1 : at);
+    };
+    const int c0 = rng() % 2 ? near_edge(cols) : static_cast<int>(rng() % static_cast<unsigned>(cols));
+    const int r0 = rng() % 2 ? near_edge(rows) : static_cast<int>(rng() % static_cast<unsigned>(rows));
+    const int w = 1 + static_cast<int>(rng() % 4), h = 1 + static_cast<int>(rng() % (rng() % 3 == 0 ? 40 : 4));
+    for (int c = c0; c < c0 + w && c < cols; ++c)
+      for (int r = r0; r < r0 + h && r < rows; ++r) g.block(c, r);
+  }
+  return g;
+}
+
+TEST(JumpPoint, SparseGridsSkipFreeBlocksToTheSameAnswer) {
+  // Both block summaries (from the caller's band summary, or built from the copy) let runs
+  // jump over free blocks; a skip past a blocked cell, a forced neighbour or the goal would
+  // show as another cost, a path through a blocked cell or another number of cells scanned
+  // (the same with and without the caller's copies: a skip counts the cells it passes).
+  const unsigned seed = scara_test::testSeed(20261217);
+  std::mt19937 rng(seed);
+  sp::SearchWorkspace<> own_ws, caller_ws, astar_ws;
+  int found = 0, skipped_blocks = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const BitGrid g = sparseGrid(rng);
+    const CallerCopies copies(g);
+    sp::CellIndex start = randomFreeCell(g, rng), goal = randomFreeCell(g, rng);
+    if (start == sp::kNoCell || goal == sp::kNoCell) continue;
+    if (trial % 3 == 0) {  // the goal on the start's row or column: runs along it must stop there
+      const sp::Cell sc = g.geometry.cell(start), gc = g.geometry.cell(goal);
+      const sp::CellIndex alt = g.geometry.index(trial % 2 ? sp::Cell{gc.col, sc.row} : sp::Cell{sc.col, gc.row});
+      if (!g.blocked(alt)) goal = alt;
+    }
+    const sp::MoveCosts c = randomCosts(rng);
+    const std::string where = "trial " + std::to_string(trial) + " seed " + std::to_string(seed) + " grid " +
+                              std::to_string(g.geometry.cols()) + "x" + std::to_string(g.geometry.rows());
+    const sp::SearchResult own = sp::jumpPointSearch(g.geometry, g.bits.data(), 0, start, goal, c, sp::SearchOptions{},
+                                                     sp::StopPredicate{}, &own_ws);
+    const std::size_t blocks = sp::detail::blockCount(g.geometry.cols(), g.geometry.rows());
+    const std::size_t filled = own_ws.rowBlocksFilled();
+    if (filled < blocks) ++skipped_blocks;
+    const std::string own_path = own.status == sp::Status::kOk ? checkPath(g, own_ws, start, goal, c, own.cost) : "";
+    const sp::SearchResult caller =
+        sp::jumpPointSearch(g.geometry, g.bits.data(), copies.bordered.data(), copies.bands.data(), 0, start, goal, c,
+                            sp::SearchOptions{}, sp::StopPredicate{}, &caller_ws);
+    auto blocked = [&g](sp::CellIndex i) { return g.blocked(i); };
+    const sp::SearchResult a = sp::aStar(g.geometry, blocked, sp::AnyMoveAllowed{}, start, goal, c, sp::SearchOptions{},
+                                         sp::StopPredicate{}, &astar_ws);
+    ASSERT_EQ(own.status, a.status) << where;
+    ASSERT_EQ(caller.status, a.status) << where;
+    EXPECT_EQ(own.scanned, caller.scanned) << where;
+    EXPECT_EQ(own.expanded, caller.expanded) << where;
+    if (a.status == sp::Status::kOk) {
+      ++found;
+      ASSERT_NEAR(own.cost, a.cost, 1e-9 * (1.0 + a.cost)) << where;
+      ASSERT_NEAR(caller.cost, a.cost, 1e-9 * (1.0 + a.cost)) << where;
+      ASSERT_EQ(own_path, "") << where;
+      ASSERT_EQ(checkPath(g, caller_ws, start, goal, c, caller.cost), "") << where;
+    } else {
+      ASSERT_EQ(own.reached, a.reached) << where;
+      ASSERT_EQ(caller.reached, a.reached) << where;
+    }
+  }
+  EXPECT_GT(found, 500);
+  EXPECT_GT(skipped_blocks, 300);  // most searches left free blocks unfilled
+}
+
+TEST(JumpPoint, BlockSummariesFindTheNextBlockWithABlockedCell) {
+  // nextBusy() / prevBusy() against a walk over the cells: the nearest minor coordinate in a
+  // block (of the bands or block columns around the line) holding a blocked cell, and no
+  // blocked cell in the three lines before it.
+  std::mt19937 rng(17);
+  for (auto [cols, rows] : {std::pair<int, int>{1, 1}, {64, 64}, {65, 200}, {300, 129}, {4200, 3}, {3, 4200}}) {
+    BitGrid g(cols, rows);
+    const int n = 1 + static_cast<int>(rng() % 30);
+    for (int k = 0; k < n; ++k)
+      g.block(static_cast<int>(rng() % static_cast<unsigned>(cols)), static_cast<int>(rng() % static_cast<unsigned>(rows)));
+    std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
+    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
+    b.build(true, false);
+    auto blockBusy = [&](int c0, int r0) {  // the 64 x 64 block holding (c0, r0)
+      for (int c = c0 / 64 * 64; c < c0 / 64 * 64 + 64 && c < cols; ++c)
+        for (int r = r0 / 64 * 64; r < r0 / 64 * 64 + 64 && r < rows; ++r)
+          if (g.blocked(g.geometry.index(sp::Cell{c, r}))) return true;
+      return false;
+    };
+    for (int trial = 0; trial < 300; ++trial) {
+      const bool along_rows = trial % 2 == 0;
+      const int lines = along_rows ? rows : cols, length = along_rows ? cols : rows;
+      const int line = static_cast<int>(rng() % static_cast<unsigned>(lines));
+      const int m = static_cast<int>(rng() % static_cast<unsigned>(length));
+      int lo = 0, hi = 0;
+      if (along_rows) b.groupsAround<true>(line, &lo, &hi); else b.groupsAround<false>(line, &lo, &hi);
+      const int next = along_rows ? b.nextBusy<true>(lo, hi, m) : b.nextBusy<false>(lo, hi, m);
+      const int prev = along_rows ? b.prevBusy<true>(lo, hi, m) : b.prevBusy<false>(lo, hi, m);
+      auto busyAt = [&](int x) {  // a block of the groups around `line` at minor x
+        for (int l = line - 1; l <= line + 1; ++l) {
+          if (l < 0 || l >= lines) continue;
+          if (along_rows ? blockBusy(x, l) : blockBusy(l, x)) return true;
+        }
+        return false;
+      };
+      auto cellBlocked = [&](int x) {
+        for (int l = line - 1; l <= line + 1; ++l) {
+          if (l < 0 || l >= lines) continue;
+          if (g.blocked(g.geometry.index(along_rows ? sp::Cell{x, l} : sp::Cell{l, x}))) return true;
+        }
+        return false;
+      };
+      int want_next = m;
+      while (want_next < length && !busyAt(want_next)) ++want_next;
+      int want_prev = m;
+      while (want_prev >= 0 && !busyAt(want_prev)) --want_prev;
+      const std::string where = std::to_string(cols) + "x" + std::to_string(rows) + " line " + std::to_string(line) +
+                                " m " + std::to_string(m) + (along_rows ? " rows" : " cols");
+      ASSERT_EQ(next, want_next) << where;
+      ASSERT_EQ(prev, want_prev) << where;
+      for (int x = m; x < next; ++x) ASSERT_FALSE(cellBlocked(x)) << where << " x " << x;
+      for (int x = m; x > prev; --x) ASSERT_FALSE(cellBlocked(x)) << where << " x " << x;
+    }
+  }
+}
+
 TEST(JumpPoint, StartEqualsGoalAndSingleCellGrids) {
   sp::SearchWorkspace<> ws;
   BitGrid one(1, 1);
