@@ -99,9 +99,10 @@ class GuardedBits {
   }
 
   /// Copies the C-space column-major (unless the caller's copy is used), sets the row-major
-  /// border, marks every row-major block unfilled and builds the block summaries. row_words_known: the row-major words
-  /// hold what the block bits say (zero since allocation, or left by an earlier GuardedBits
-  /// over the same words and grid size); otherwise every block is taken to hold anything.
+  /// border, marks every row-major block unfilled and builds the block summaries.
+  /// row_words_known: the row-major words hold what the block bits say (zero since
+  /// allocation, or left by an earlier GuardedBits over the same words and grid size);
+  /// otherwise every block is taken to hold anything.
   /// row_border_set: such an earlier GuardedBits set the row-major border (nothing else
   /// writes it), so it is not set again.
   void build(bool row_words_known, bool row_border_set) {
@@ -137,13 +138,9 @@ class GuardedBits {
   }
   /// Fills every row-major block.
   void ensureAllRows() { ensureRows(0, rows_ - 1, 0, cols_ - 1); }
-  /// The 64-row bands holding rows row - 1 .. row + 1 (clamped to the grid), for ensureColumn().
-  void bandsAround(int row, int* band_lo, int* band_hi) const {
-    *band_lo = (row - 1 < 0 ? 0 : row - 1) >> 6;
-    *band_hi = (row + 1 >= rows_ ? rows_ - 1 : row + 1) >> 6;
-  }
-  /// Fills the blocks of bands [band_lo, band_hi] that hold column col (clamped to the grid):
-  /// what a run along q1 needs when its window moves on by 64 columns.
+  /// Fills the blocks of bands [band_lo, band_hi] (groupsAround<true>() of the run's row) that
+  /// hold column col (clamped to the grid): what a run along q1 needs when its window moves on
+  /// by 64 columns.
   void ensureColumn(int band_lo, int band_hi, int col) {
     col = col < 0 ? 0 : (col >= cols_ ? cols_ - 1 : col);
     const int bc = col >> 6;
@@ -372,8 +369,7 @@ class Jumper {
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
     int m = minor + 1;       // its minor coordinate
     LineWords c, l, r;       // the run's line and the two beside it, windows at j, j - s, j + s
-    int band_lo = 0, band_hi = 0, group_lo = 0, group_hi = 0;
-    if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
+    int group_lo = 0, group_hi = 0;  // for kRows also the bands ensureColumn() fills
     b_->groupsAround<kRows>(line, &group_lo, &group_hi);
     const int length = kRows ? b_->cols() : b_->rows();
     bool fresh = true;  // the windows must be loaded (first, or after a skip)
@@ -404,7 +400,7 @@ class Jumper {
           if (fresh)
             b_->ensureRows(line - 1, line + 1, m, m + 64);
           else
-            b_->ensureColumn(band_lo, band_hi, m + 64);
+            b_->ensureColumn(group_lo, group_hi, m + 64);
         }
         c.set(b.w, j);
         l.set(b.w, j - s);
@@ -436,8 +432,7 @@ class Jumper {
     // Windows at lo = j - 63: the run's line at lo, the lines beside it one bit lower
     // (lo - s - 1, lo + s - 1), so that bits(1) is the cell beside and bits(0) the one before it.
     LineWords c, l, r;
-    int band_lo = 0, band_hi = 0, group_lo = 0, group_hi = 0;
-    if (kRows) b_->bandsAround(line, &band_lo, &band_hi);
+    int group_lo = 0, group_hi = 0;  // for kRows also the bands ensureColumn() fills
     b_->groupsAround<kRows>(line, &group_lo, &group_hi);
     bool fresh = true;
     for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
@@ -466,7 +461,7 @@ class Jumper {
           if (fresh)
             b_->ensureRows(line - 1, line + 1, m - 64, m);
           else
-            b_->ensureColumn(band_lo, band_hi, m - 64);
+            b_->ensureColumn(group_lo, group_hi, m - 64);
         }
         c.set(b.w, lo);
         l.set(b.w, lo - s - 1);
