@@ -394,8 +394,9 @@ class Jumper {
         }
       }
       if (kRows || fresh) {
-        // A window reads columns m .. m + 64; the one before read up to m, so after the first
-        // only the blocks holding column m + 64 can be new.
+        // A window reads columns m .. m + 64; the one before read up to m, so after a fresh
+        // window (the first, or the first after a skip) only the blocks holding column m + 64
+        // can be new.
         if (kRows) {
           if (fresh)
             b_->ensureRows(line - 1, line + 1, m, m + 64);
@@ -457,7 +458,7 @@ class Jumper {
       }
       const std::int64_t lo = j - 63;
       if (kRows || fresh) {
-        if (kRows) {  // columns m - 64 .. m; after the first window only m - 64 can be new
+        if (kRows) {  // columns m - 64 .. m; after a fresh window only m - 64 can be new
           if (fresh)
             b_->ensureRows(line - 1, line + 1, m - 64, m);
           else
