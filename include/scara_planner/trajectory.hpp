@@ -89,6 +89,21 @@ struct PathPiece {
     const double th = angle0 + (sweep < 0.0 ? -sigma : sigma) / radius;
     return -JointVector(std::cos(th), std::sin(th)) / radius;
   }
+  /// position(), tangent() and curvature() at sigma, bit for bit, with one cosine and sine.
+  void frame(double sigma, JointVector* q, JointVector* dq, JointVector* ddq) const {
+    if (kind == PieceKind::kLine) {
+      *q = position(sigma);
+      *dq = tangent(sigma);
+      *ddq = JointVector::Zero();
+      return;
+    }
+    const double sg = sweep < 0.0 ? -1.0 : 1.0;
+    const double th = angle0 + (sweep < 0.0 ? -sigma : sigma) / radius;
+    const double c = std::cos(th), s = std::sin(th);
+    *q = (centre + radius * JointVector(c, s)).cwiseMax(box_lo).cwiseMin(box_hi);
+    *dq = sg * JointVector(-s, c);
+    *ddq = -JointVector(c, s) / radius;
+  }
 };
 
 /// The geometric path a trajectory follows: pieces in order, contiguous in s. Where two
@@ -257,6 +272,11 @@ class Trajectory {
   /// Time at which the path parameter reaches s (inverse of the time law), seconds.
   double timeAt(double s) const;
 
+  /// evaluate(t) for times that do not decrease from call to call: `*knot` (0 before the
+  /// first call) remembers the knot reached, so a sweep costs no search. Same result, bit for
+  /// bit, as evaluate(t).
+  TrajectoryState evaluateForward(double t, std::size_t* knot) const;
+
   // Internal: filled by timeParameterize.
   Path& mutablePath() { return path_; }
   Knots& mutableKnots() { return knots_; }
@@ -265,6 +285,10 @@ class Trajectory {
  private:
   template <std::size_t P, std::size_t K>
   friend Status timeParameterize(const BlendedPath<P>&, const JointLimits&, const TimingOptions&, Trajectory<P, K>*);
+
+  /// The state at t in [0, duration()) on the step starting at knots_[k] (k the last knot
+  /// with knots_[k].t <= t); the end state for t >= duration().
+  TrajectoryState stateAt(double t, std::size_t k) const;
 
   Path path_;
   Knots knots_;
@@ -279,12 +303,28 @@ template <std::size_t MaxPieces, std::size_t MaxKnots>
 [[nodiscard]] Status timeParameterize(const BlendedPath<MaxPieces>& path, const JointLimits& limits,
                                       const TimingOptions& options, Trajectory<MaxPieces, MaxKnots>* out);
 
+/// Bound of the sampling below: duration / period must stay under it.
+constexpr double kMaxSamplePeriods = 1e8;
+
 /// Samples every `period` seconds from 0, plus a last sample at duration() when it is not a
 /// multiple (so the samples end exactly at the goal, at rest). kInvalidArgument for a
-/// non-positive period, kCapacityExceeded when the samples do not fit.
+/// non-positive period, kCapacityExceeded when the samples do not fit (or duration / period
+/// reaches kMaxSamplePeriods).
 template <std::size_t MaxPieces, std::size_t MaxKnots, typename Samples>
 [[nodiscard]] Status sampleTrajectory(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period,
                                       Samples* out);
+
+/// The samples of sampleTrajectory, in order, handed to f(const TrajectoryState&) one at a
+/// time instead of stored (for writing them straight into a message or a controller's
+/// buffer). kInvalidArgument for a non-positive period; kCapacityExceeded, before any call,
+/// when duration / period reaches kMaxSamplePeriods.
+template <std::size_t MaxPieces, std::size_t MaxKnots, typename F>
+[[nodiscard]] Status forEachSample(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period, F&& f);
+
+/// How many samples sampleTrajectory and forEachSample give at this period; 0 when they would
+/// return an error.
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+std::size_t sampleCount(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period);
 
 /// Where the path crosses q2 = 0 (the elbow changes hand).
 struct ElbowFlip {

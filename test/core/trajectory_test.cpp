@@ -3,9 +3,12 @@
 // reference on blended paths, certified blends, sampling, elbow flips, clearance, storage.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <random>
 #include <vector>
@@ -417,6 +420,91 @@ TEST(TrajectoryTest, SamplingEndsExactlyAtTheGoal) {
   EXPECT_EQ(sampleTrajectory(tr, -1.0, &s), Status::kInvalidArgument);
   Buffer<TrajectoryState, 4> small;
   EXPECT_EQ(sampleTrajectory(tr, 0.001, &small), Status::kCapacityExceeded);
+}
+
+void expectSameState(const TrajectoryState& a, const TrajectoryState& b, const char* what, double t) {
+  EXPECT_EQ(a.t, b.t) << what << " at t = " << t;
+  EXPECT_EQ(a.q, b.q) << what << " at t = " << t;
+  EXPECT_EQ(a.qd, b.qd) << what << " at t = " << t;
+  EXPECT_EQ(a.qdd, b.qdd) << what << " at t = " << t;
+}
+
+TEST(TrajectoryTest, FrameIsPositionTangentAndCurvatureBitForBit) {
+  Scene sc;
+  Planned p;
+  BlendedPath<> path;
+  blendedReference(&sc, &p, &path);
+  int arcs = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const PathPiece& pc = path[i];
+    arcs += pc.kind == PieceKind::kArc ? 1 : 0;
+    for (int k = 0; k <= 64; ++k) {
+      const double sigma = k == 64 ? pc.length : pc.length * k / 64.0;
+      JointVector q, dq, ddq;
+      pc.frame(sigma, &q, &dq, &ddq);
+      EXPECT_EQ(q, pc.position(sigma)) << "piece " << i << " sigma " << sigma;
+      EXPECT_EQ(dq, pc.tangent(sigma)) << "piece " << i << " sigma " << sigma;
+      EXPECT_EQ(ddq, pc.curvature(sigma)) << "piece " << i << " sigma " << sigma;
+    }
+  }
+  EXPECT_GE(arcs, 1);
+}
+
+TEST(TrajectoryTest, ForwardEvaluationAndSampleCallbacksAreEvaluateBitForBit) {
+  Scene sc;
+  Planned p;
+  BlendedPath<> path;
+  blendedReference(&sc, &p, &path);
+  Trajectory<> tr;
+  ASSERT_EQ(timeParameterize(path, JointLimits{}, TimingOptions{}, &tr), Status::kOk);
+  const double T = tr.duration();
+  ASSERT_GT(tr.knots().size(), 4u);
+
+  // Forward sweeps: knot times exactly, just before and after them, repeats, jumps back, the
+  // end and beyond, a negative time.
+  std::vector<double> times;
+  for (const TrajectoryKnot& k : tr.knots())
+    for (double t : {std::nextafter(k.t, -1.0), k.t, k.t, std::nextafter(k.t, 1e9)}) times.push_back(t);
+  times.push_back(T / 3.0);  // back to the start of the path, and forward again
+  times.push_back(T / 2.0);
+  times.push_back(-1.0);
+  times.push_back(0.25 * T);
+  times.push_back(T);
+  times.push_back(2.0 * T);
+  std::size_t knot = 0;
+  for (double t : times) expectSameState(tr.evaluateForward(t, &knot), tr.evaluate(t), "evaluateForward", t);
+  knot = 12345;  // a stale cursor beyond the knots
+  expectSameState(tr.evaluateForward(0.5 * T, &knot), tr.evaluate(0.5 * T), "stale cursor", 0.5 * T);
+
+  for (double period : {0.004, 0.001, T / 7.0, T, T / 3.0, 10.0}) {
+    std::vector<TrajectoryState> seen;
+    ASSERT_EQ(forEachSample(tr, period, [&seen](const TrajectoryState& x) { seen.push_back(x); }), Status::kOk);
+    Buffer<TrajectoryState, 0> stored;
+    ASSERT_EQ(sampleTrajectory(tr, period, &stored), Status::kOk);
+    ASSERT_EQ(seen.size(), stored.size()) << "period " << period;
+    EXPECT_EQ(sampleCount(tr, period), seen.size()) << "period " << period;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      const double t = i + 1 == seen.size() ? T : std::min(T, static_cast<double>(i) * period);
+      expectSameState(seen[i], tr.evaluate(t), "forEachSample", t);
+      expectSameState(stored[i], seen[i], "sampleTrajectory", t);
+    }
+    // One sample per period from 0, the last one at T and at most a period after the one before.
+    const std::size_t whole = static_cast<std::size_t>(std::floor(T / period));
+    EXPECT_TRUE(seen.size() == whole + 1 || seen.size() == whole + 2) << "period " << period;
+    EXPECT_LE(T - seen[seen.size() - 2].t, period * (1.0 + 1e-9)) << "period " << period;
+  }
+
+  int calls = 0;
+  auto count_calls = [&calls](const TrajectoryState&) { ++calls; };
+  EXPECT_EQ(forEachSample(tr, 0.0, count_calls), Status::kInvalidArgument);
+  EXPECT_EQ(forEachSample(tr, std::numeric_limits<double>::quiet_NaN(), count_calls), Status::kInvalidArgument);
+  EXPECT_EQ(forEachSample(tr, T / 2e8, count_calls), Status::kCapacityExceeded);
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(sampleCount(tr, -0.1), 0u);
+  EXPECT_EQ(sampleCount(tr, T / 2e8), 0u);
+  Buffer<TrajectoryState, 0> none;
+  EXPECT_EQ(sampleTrajectory(tr, T / 2e8, &none), Status::kCapacityExceeded);
+  EXPECT_EQ(none.size(), 0u);
 }
 
 TEST(TrajectoryTest, SinglePointIsAZeroDurationTrajectory) {

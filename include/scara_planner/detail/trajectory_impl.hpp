@@ -400,6 +400,30 @@ Status timeParameterize(const BlendedPath<MaxPieces>& path, const JointLimits& l
 
 template <std::size_t MaxPieces, std::size_t MaxKnots>
 TrajectoryState Trajectory<MaxPieces, MaxKnots>::evaluate(double t) const {
+  if (knots_.size() < 2 || !(t < duration())) return stateAt(t, 0);
+  if (!(t > 0.0)) t = 0.0;
+  std::size_t lo = 0, hi = knots_.size() - 1;  // knots_[lo].t <= t < knots_[hi].t
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (knots_[mid].t <= t) lo = mid;
+    else hi = mid;
+  }
+  return stateAt(t, lo);
+}
+
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+TrajectoryState Trajectory<MaxPieces, MaxKnots>::evaluateForward(double t, std::size_t* knot) const {
+  if (knots_.size() < 2 || !(t < duration())) return stateAt(t, 0);
+  if (!(t > 0.0)) t = 0.0;
+  std::size_t k = *knot < knots_.size() - 1 ? *knot : 0;
+  if (knots_[k].t > t) k = 0;  // times went back: start over
+  while (knots_[k + 1].t <= t) ++k;  // stops before the last knot: t < duration()
+  *knot = k;
+  return stateAt(t, k);
+}
+
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+TrajectoryState Trajectory<MaxPieces, MaxKnots>::stateAt(double t, std::size_t lo) const {
   TrajectoryState out;
   out.q = path_.start();
   if (knots_.size() < 2) return out;
@@ -414,12 +438,6 @@ TrajectoryState Trajectory<MaxPieces, MaxKnots>::evaluate(double t) const {
     out.qdd = p.tangent(p.length) * k.sdd;
     return out;
   }
-  std::size_t lo = 0, hi = knots_.size() - 1;  // knots_[lo].t <= t < knots_[hi].t
-  while (hi - lo > 1) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (knots_[mid].t <= t) lo = mid;
-    else hi = mid;
-  }
   const TrajectoryKnot& k = knots_[lo];
   const double tau = t - k.t;
   const double sd = std::max(0.0, k.sd + k.sdd * tau);
@@ -427,11 +445,12 @@ TrajectoryState Trajectory<MaxPieces, MaxKnots>::evaluate(double t) const {
   s = std::max(k.s, std::min(knots_[lo + 1].s, s));
   const PathPiece& p = path_[k.piece];
   const double sigma = std::max(0.0, std::min(p.length, s - p.s0));
+  JointVector tan, curv;
+  p.frame(sigma, &out.q, &tan, &curv);
   out.t = t;
-  out.q = s <= 0.0 ? path_.start() : p.position(sigma);
-  const JointVector tan = p.tangent(sigma);
+  if (s <= 0.0) out.q = path_.start();
   out.qd = tan * sd;
-  out.qdd = tan * k.sdd + p.curvature(sigma) * (sd * sd);
+  out.qdd = tan * k.sdd + curv * (sd * sd);
   return out;
 }
 
@@ -452,24 +471,59 @@ double Trajectory<MaxPieces, MaxKnots>::timeAt(double s) const {
   return den > 0.0 ? k.t + 2.0 * ds / den : k.t;
 }
 
+namespace detail {
+/// The sample times of a trajectory of duration `end`: k * period for k < n, then `end` (the
+/// exact goal, at rest) as sample n when a remainder of the period is left after n periods
+/// (`extra`), or in place of sample n when none is.
+struct SampleTimes {
+  Status status = Status::kOk;
+  std::size_t n = 0;
+  bool extra = false;
+  std::size_t count() const { return status == Status::kOk ? n + 1 + (extra ? 1 : 0) : 0; }
+};
+
+inline SampleTimes sampleTimes(double end, double period) {
+  SampleTimes st;
+  if (!isFinite(period) || !(period > 0.0)) {
+    st.status = Status::kInvalidArgument;
+    return st;
+  }
+  const double periods = std::floor(end / period);
+  if (!(periods < kMaxSamplePeriods)) {
+    st.status = Status::kCapacityExceeded;
+    return st;
+  }
+  st.n = static_cast<std::size_t>(periods);
+  st.extra = end - static_cast<double>(st.n) * period > 1e-9 * period;
+  return st;
+}
+}  // namespace detail
+
+template <std::size_t MaxPieces, std::size_t MaxKnots, typename F>
+Status forEachSample(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period, F&& f) {
+  const double end = trajectory.duration();
+  const detail::SampleTimes st = detail::sampleTimes(end, period);
+  if (st.status != Status::kOk) return st.status;
+  std::size_t knot = 0;
+  for (std::size_t k = 0; k < st.n || (k == st.n && st.extra); ++k)
+    f(trajectory.evaluateForward(std::min(end, static_cast<double>(k) * period), &knot));
+  f(trajectory.evaluate(end));
+  return Status::kOk;
+}
+
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+std::size_t sampleCount(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period) {
+  return detail::sampleTimes(trajectory.duration(), period).count();
+}
+
 template <std::size_t MaxPieces, std::size_t MaxKnots, typename Samples>
 Status sampleTrajectory(const Trajectory<MaxPieces, MaxKnots>& trajectory, double period, Samples* out) {
   out->clear();
-  if (!isFinite(period) || !(period > 0.0)) return Status::kInvalidArgument;
-  const double end = trajectory.duration();
-  const double count = std::floor(end / period);
-  if (!(count < 1e8)) return Status::kCapacityExceeded;
-  const std::size_t n = static_cast<std::size_t>(count);
-  for (std::size_t k = 0; k <= n; ++k) {
-    const double t = std::min(end, static_cast<double>(k) * period);
-    if (!out->pushBack(trajectory.evaluate(t))) return Status::kCapacityExceeded;
-  }
-  if (end - static_cast<double>(n) * period > 1e-9 * period) {
-    if (!out->pushBack(trajectory.evaluate(end))) return Status::kCapacityExceeded;
-  } else {
-    out->back() = trajectory.evaluate(end);  // the last sample is the exact goal, at rest
-  }
-  return Status::kOk;
+  const detail::SampleTimes st = detail::sampleTimes(trajectory.duration(), period);
+  if (st.status != Status::kOk) return st.status;
+  if (!out->resize(st.count())) return Status::kCapacityExceeded;
+  std::size_t i = 0;
+  return forEachSample(trajectory, period, [out, &i](const TrajectoryState& x) { (*out)[i++] = x; });
 }
 
 template <std::size_t MaxPieces, std::size_t MaxKnots, typename F>
