@@ -23,6 +23,7 @@ catkin_package(
 add_library(scara_planner_ros STATIC
   src/ros/conversions.cpp
   src/ros/markers.cpp
+  src/ros/plan_reply.cpp
   src/ros/planner_ros.cpp)
 target_include_directories(scara_planner_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/ros ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(scara_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -450,8 +450,9 @@ void PlannerRos::startTrajectoryLocked(const PlanOutcome& plan, const sp::JointV
   trajectory_pub_.publish(msg);
 }
 
-bool PlannerRos::planCallback(scara_planner::Plan::Request& req, scara_planner::Plan::Response& res) {
+bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
+  scara_planner::PlanResponse& res = reply.fields;
   const ros::SteadyTime now = ros::SteadyTime::now();
   res.obstacles_header = obstacles_header_;
   auto fail = [&res](sp::Status s, const std::string& detail) {
@@ -506,14 +507,17 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, scara_planner::
     flips += std::string(flips.empty() ? "" : ", ") + "t = " + str(f.t) + " s at (" + str(f.q.x()) + ", " +
              str(f.q.y()) + ") rad to " + (f.to_right ? "right" : "left");
   });
-  res.trajectory = trajectoryMessage(plan.trajectory);
-  res.message = "ok: " + str(plan.trajectory.duration()) + " s, " + std::to_string(res.trajectory.points.size()) +
+  // Cannot fail: the period is validated and planLocked bounded the count.
+  if (reply.setTrajectory(plan.trajectory, params_.sample_period, params_.joint_names, params_.base_frame) !=
+      sp::Status::kOk)
+    return fail(sp::Status::kInvalidArgument, "sample_period " + str(params_.sample_period));
+  res.message = "ok: " + str(plan.trajectory.duration()) + " s, " + std::to_string(reply.pointCount()) +
                 " points; " + std::to_string(plan.trajectory.path().size()) + " path pieces, " +
                 std::to_string(plan.blend_stats.blended) + " corners blended, " +
                 std::to_string(plan.blend_stats.sharp) + " sharp; elbow flips: " + (flips.empty() ? "none" : flips) +
                 (plan.note.empty() ? "" : "; " + plan.note);
   res.cell_ids = plan.cell_ids;
-  if (!req.dry_run) startTrajectoryLocked(plan, goal, now, res.trajectory);
+  if (!req.dry_run) startTrajectoryLocked(plan, goal, now, trajectoryMessage(plan.trajectory));
   return true;
 }
 

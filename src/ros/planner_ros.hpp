@@ -22,6 +22,7 @@
 #include "conversions.hpp"
 #include "markers.hpp"
 #include "messages.hpp"
+#include "plan_reply.hpp"
 #include "scenario_runner.hpp"  // smoothPath, chooseCartesianGoals: the pipeline scara_plan runs
 
 namespace scara_planner_ros {
@@ -77,7 +78,9 @@ class PlannerRos {
 
   void obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg);
   void jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg);
-  bool planCallback(scara_planner::Plan::Request& req, scara_planner::Plan::Response& res);
+  /// The `plan` service. The answer is a PlanReply: a scara_planner/PlanResponse on the wire
+  /// whose points are sampled while it is serialised (plan_reply.hpp).
+  bool planCallback(scara_planner::Plan::Request& req, PlanReply& reply);
   void executionTimerCallback(const ros::SteadyTimerEvent& event);
   void visualizationTimerCallback(const ros::SteadyTimerEvent& event);
 

@@ -10,6 +10,7 @@
 #include "conversions.hpp"
 #include "independent_check.hpp"
 #include "markers.hpp"
+#include "plan_reply.hpp"
 #include "scenario_runner.hpp"
 
 namespace spr = scara_planner_ros;
@@ -262,6 +263,97 @@ TEST(CorePipeline, BadLimitsFailInTimeParameterisation) {
   bad = nodeLimits();
   bad.max_velocity[0] = kInf;
   EXPECT_EQ(sp::validate(bad), sp::Status::kInvalidArgument);
+}
+
+// ---- the plan service's answer: sampled while serialised, a PlanResponse on the wire -------
+
+namespace {
+std::vector<std::uint8_t> bytesOf(const ros::SerializedMessage& m) {
+  return std::vector<std::uint8_t>(m.buf.get(), m.buf.get() + m.num_bytes);
+}
+
+/// A reply with every field set, and the same answer as the generated message built the
+/// straightforward way (sampleTrajectory, then toMessage).
+void fullReply(const sp::Trajectory<>& tr, double period, spr::PlanReply* reply, scara_planner::PlanResponse* msg) {
+  scara_planner::PlanResponse& f = reply->fields;
+  f.success = true;
+  f.error_code = scara_planner::PlanResponse::OK;
+  f.message = "ok: a message with some text";
+  f.cell_ids = {1, 42, 1600};
+  f.planning_time = 1.25e-5;
+  f.obstacles_header.seq = 7;
+  f.obstacles_header.stamp = ros::Time(4242, 17);
+  f.obstacles_header.frame_id = "world";
+  f.trajectory.header.seq = 3;  // kept: setTrajectory sets the frame only
+  ASSERT_EQ(reply->setTrajectory(tr, period, {"j1", "j2"}, "base"), sp::Status::kOk);
+  *msg = f;
+  sp::Buffer<sp::TrajectoryState, 0> samples;
+  ASSERT_EQ(sp::sampleTrajectory(tr, period, &samples), sp::Status::kOk);
+  msg->trajectory = spr::toMessage(samples.data(), samples.size(), {"j1", "j2"}, "base");
+  msg->trajectory.header.seq = 3;
+}
+}  // namespace
+
+TEST(PlanReply, SerialisesToTheBytesOfThePlanResponseMessage) {
+  sp::PlannerConfig cfg;
+  sp::Planner<> planner;
+  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
+  const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
+  ASSERT_EQ(planner.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  sp::PathResult<> path;
+  ASSERT_EQ(planner.plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
+                         sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &path),
+            sp::Status::kOk);
+  sp::SmoothedPath sm;
+  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
+  ASSERT_EQ(sm.status, sp::Status::kOk) << sm.failed_stage;
+  const double T = sm.trajectory.duration();
+  for (double period : {0.004, 0.001, T / 5.0, 0.1, 10.0}) {
+    spr::PlanReply reply;
+    scara_planner::PlanResponse msg;
+    fullReply(sm.trajectory, period, &reply, &msg);
+    EXPECT_EQ(reply.pointCount(), msg.trajectory.points.size()) << "period " << period;
+    EXPECT_EQ(ros::serialization::serializationLength(reply), ros::serialization::serializationLength(msg))
+        << "period " << period;
+    const auto got = bytesOf(ros::serialization::serializeServiceResponse(true, reply));
+    const auto want = bytesOf(ros::serialization::serializeServiceResponse(true, msg));
+    ASSERT_EQ(got.size(), want.size()) << "period " << period;
+    EXPECT_TRUE(got == want) << "period " << period;
+    // And what a client reads back is that message, point for point.
+    scara_planner::PlanResponse back;
+    ros::serialization::IStream in(const_cast<std::uint8_t*>(got.data()) + 5, static_cast<std::uint32_t>(got.size() - 5));
+    ros::serialization::deserialize(in, back);
+    EXPECT_EQ(back, msg) << "period " << period;
+    EXPECT_EQ(spr::toMessage(reply), msg) << "period " << period;
+  }
+  EXPECT_GT(sp::sampleCount(sm.trajectory, 0.004), 1000u);  // the node's default: over a thousand points
+}
+
+TEST(PlanReply, UnsampledAnswersAndRefusedPeriodsAreThePlainMessage) {
+  spr::PlanReply reply;
+  reply.fields.success = false;
+  reply.fields.error_code = scara_planner::PlanResponse::NO_PATH;
+  reply.fields.message = "no_path: no collision-free path on the grid";
+  const auto got = bytesOf(ros::serialization::serializeServiceResponse(true, reply));
+  const auto want = bytesOf(ros::serialization::serializeServiceResponse(true, reply.fields));
+  EXPECT_TRUE(got == want);
+  EXPECT_EQ(reply.pointCount(), 0u);
+  sp::Trajectory<> tr;
+  EXPECT_EQ(reply.setTrajectory(tr, 0.0, {"a", "b"}, "base"), sp::Status::kInvalidArgument);
+  EXPECT_EQ(reply.setTrajectory(tr, -1.0, {"a", "b"}, "base"), sp::Status::kInvalidArgument);
+  EXPECT_FALSE(reply.sampled);
+  EXPECT_TRUE(bytesOf(ros::serialization::serializeServiceResponse(true, reply)) == want);
+}
+
+TEST(PlanReply, IsThePlanServicesResponseType) {
+  namespace mt = ros::message_traits;
+  namespace st = ros::service_traits;
+  EXPECT_STREQ(mt::md5sum<spr::PlanReply>(), mt::md5sum<scara_planner::PlanResponse>());
+  EXPECT_STREQ(mt::datatype<spr::PlanReply>(), "scara_planner/PlanResponse");
+  EXPECT_STREQ(mt::definition<spr::PlanReply>(), mt::definition<scara_planner::PlanResponse>());
+  EXPECT_STREQ(st::md5sum<spr::PlanReply>(), st::md5sum<scara_planner::Plan>());
+  EXPECT_STREQ(st::md5sum<spr::PlanReply>(), st::md5sum<scara_planner::PlanRequest>());
+  EXPECT_STREQ(st::datatype<spr::PlanReply>(), "scara_planner/Plan");
 }
 
 // ---- C-space grid and markers ---------------------------------------------------------------
