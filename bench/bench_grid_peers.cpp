@@ -372,7 +372,8 @@ Json runScaraChild(const Problem& pr, bool quick) {
     ShortcutStats sh_stats;
     BlendStats bl_stats;
     const JointLimits limits;
-    std::vector<double> sh, bl, tp, all;
+    Buffer<TrajectoryState, 0> samples;
+    std::vector<double> sh, bl, tp, sa, all;
     std::string failed;
     repeat(policy, [&]() {
       const auto t0 = Clock::now();
@@ -387,16 +388,21 @@ Json runScaraChild(const Problem& pr, bool quick) {
       const auto t3 = Clock::now();
       Status f = e == Status::kOk ? timeParameterize(blended, limits, TimingOptions{}, &trajectory) : e;
       const auto t4 = Clock::now();
+      // Sampling (as the ROS node sends it, every 4 ms), timed apart: not part of `pipeline`.
+      Status g = f == Status::kOk ? sampleTrajectory(trajectory, 0.004, &samples) : f;
+      const auto t5 = Clock::now();
       if (a != Status::kOk || b != Status::kOk || c != Status::kOk) die(pr, "planning failed");
-      if (f != Status::kOk) failed = std::string(d != Status::kOk ? "shortening" : e != Status::kOk ? "blending" : "timing") +
-                                     ": " + toKey(f);
+      if (g != Status::kOk)
+        failed = std::string(d != Status::kOk ? "shortening" : e != Status::kOk ? "blending" : f != Status::kOk ? "timing" : "sampling") +
+                 ": " + toKey(g);
       sh.push_back(msBetween(t1, t2));
       bl.push_back(msBetween(t2, t3));
       tp.push_back(msBetween(t3, t4));
+      sa.push_back(msBetween(t4, t5));
       all.push_back(msBetween(t0, t4));
       return all.back();
     });
-    for (auto* v : {&sh, &bl, &tp, &all}) v->erase(v->begin());
+    for (auto* v : {&sh, &bl, &tp, &sa, &all}) v->erase(v->begin());
     const std::string status = failed.empty() ? "ok" : "failed";
     r = makeRow(pr, "scara", "shorten");
     setTimes(&r, statsOf(sh));
@@ -416,6 +422,12 @@ Json runScaraChild(const Problem& pr, bool quick) {
     setTimes(&r, statsOf(tp));
     r["status"] = status;
     r["note"] = "timeParameterize, default JointLimits: trajectory of " + std::to_string(trajectory.duration()) + " s";
+    rows.push_back(r);
+    r = makeRow(pr, "scara", "sample");
+    setTimes(&r, statsOf(sa));
+    r["status"] = status;
+    r["note"] = "sampleTrajectory every 0.004 s (the ROS node's default): " + std::to_string(samples.size()) +
+                " samples; not part of the pipeline row";
     rows.push_back(r);
     r = makeRow(pr, "scara", "pipeline");
     setTimes(&r, statsOf(all));
