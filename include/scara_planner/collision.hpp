@@ -260,8 +260,17 @@ inline bool motionFree(const Robot& robot, const CircleObstacle& c, double clear
                           0.5 * m2 * h * h;
     if (second >= 0.0) continue;
     if ((speed * h < tol && 0.5 * m2 * h * h < tol) || m < tol || top + 2 > 64) return false;
-    stack[top++] = Span{tm, s.t1};
-    stack[top++] = Span{s.t0, tm};
+    // The half the centre is moving towards the forearm in is searched first: a colliding
+    // motion is refuted sooner. The answer does not depend on the order (a span is proven or
+    // split on its own values alone, and the stack never holds more than one span per level).
+    const bool approaching = px * p_dot.x() + p.y() * p_dot.y() < 0.0;
+    if (approaching) {
+      stack[top++] = Span{s.t0, tm};
+      stack[top++] = Span{tm, s.t1};
+    } else {
+      stack[top++] = Span{tm, s.t1};
+      stack[top++] = Span{s.t0, tm};
+    }
   }
   return true;
 }
