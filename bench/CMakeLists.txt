@@ -32,3 +32,9 @@ target_compile_options(plan_phases PRIVATE -Wall -Wextra)
 add_executable(cspace_hash cspace_hash.cpp)
 target_link_libraries(cspace_hash PRIVATE scara_planner_tools)
 target_compile_options(cspace_hash PRIVATE -Wall -Wextra)
+
+# Hashes of the trajectory layer's results and of motionFree's answers, to compare two builds
+# bit for bit (bench/README.md).
+add_executable(trajectory_hash trajectory_hash.cpp)
+target_link_libraries(trajectory_hash PRIVATE scara_planner_tools)
+target_compile_options(trajectory_hash PRIVATE -Wall -Wextra)
