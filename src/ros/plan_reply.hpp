@@ -49,40 +49,36 @@ scara_planner::PlanResponse toMessage(const PlanReply& reply);
 /// float64 each), an empty effort array (a uint32) and time_from_start (two int32).
 constexpr std::uint32_t kSerializedPointBytes = 3 * (4 + 2 * 8) + 4 + 8;
 
+namespace detail {
+/// A ROS trait of PlanReply that answers what `Of` (the same trait of a generated type) does.
+template <typename Of>
+struct TraitAs {
+  static const char* value() { return Of::value(); }
+  static const char* value(const PlanReply&) { return value(); }
+};
+}  // namespace detail
+
 }  // namespace scara_planner_ros
 
 namespace ros {
-namespace message_traits {
+namespace message_traits {  // the message: scara_planner/PlanResponse
 template <>
 struct IsMessage<scara_planner_ros::PlanReply> : TrueType {};
 template <>
-struct MD5Sum<scara_planner_ros::PlanReply> {
-  static const char* value() { return MD5Sum<scara_planner::PlanResponse>::value(); }
-  static const char* value(const scara_planner_ros::PlanReply&) { return value(); }
-};
+struct MD5Sum<scara_planner_ros::PlanReply> : scara_planner_ros::detail::TraitAs<MD5Sum<scara_planner::PlanResponse>> {};
 template <>
-struct DataType<scara_planner_ros::PlanReply> {
-  static const char* value() { return DataType<scara_planner::PlanResponse>::value(); }
-  static const char* value(const scara_planner_ros::PlanReply&) { return value(); }
-};
+struct DataType<scara_planner_ros::PlanReply>
+    : scara_planner_ros::detail::TraitAs<DataType<scara_planner::PlanResponse>> {};
 template <>
-struct Definition<scara_planner_ros::PlanReply> {
-  static const char* value() { return Definition<scara_planner::PlanResponse>::value(); }
-  static const char* value(const scara_planner_ros::PlanReply&) { return value(); }
-};
+struct Definition<scara_planner_ros::PlanReply>
+    : scara_planner_ros::detail::TraitAs<Definition<scara_planner::PlanResponse>> {};
 }  // namespace message_traits
 
-namespace service_traits {
+namespace service_traits {  // the service: scara_planner/Plan
 template <>
-struct MD5Sum<scara_planner_ros::PlanReply> {
-  static const char* value() { return MD5Sum<scara_planner::Plan>::value(); }
-  static const char* value(const scara_planner_ros::PlanReply&) { return value(); }
-};
+struct MD5Sum<scara_planner_ros::PlanReply> : scara_planner_ros::detail::TraitAs<MD5Sum<scara_planner::Plan>> {};
 template <>
-struct DataType<scara_planner_ros::PlanReply> {
-  static const char* value() { return DataType<scara_planner::Plan>::value(); }
-  static const char* value(const scara_planner_ros::PlanReply&) { return value(); }
-};
+struct DataType<scara_planner_ros::PlanReply> : scara_planner_ros::detail::TraitAs<DataType<scara_planner::Plan>> {};
 }  // namespace service_traits
 
 namespace serialization {
