@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "scara_planner/detail/trig.hpp"
 #include "scara_planner/kinematics.hpp"
 #include "scara_planner/types.hpp"
 
@@ -54,10 +55,10 @@ inline Arc sweptSegmentArc(double d, double phi, double length, double rho) {
   if (d < rho) return Arc::all();            // the pivot itself is inside
   if (d - length >= rho) return Arc::none();  // out of reach even when pointing straight at it
   const double foot2 = d * d - rho * rho;     // squared distance to the tangent point
-  if (foot2 <= length * length) return Arc{phi, std::atan2(rho, std::sqrt(foot2))};
+  if (foot2 <= length * length) return Arc{phi, arcTan2(rho, std::sqrt(foot2))};
   // The segment end decides: |p - length*u| = rho, written as a product for accuracy.
   const double s = (rho * rho - (d - length) * (d - length)) * ((d + length) * (d + length) - rho * rho);
-  return Arc{phi, std::atan2(std::sqrt(std::max(0.0, s)), d * d + length * length - rho * rho)};
+  return Arc{phi, arcTan2(std::sqrt(std::max(0.0, s)), d * d + length * length - rho * rho)};
 }
 
 /// Directions u in which the point radius * u lies closer than dist_max to a point at distance
@@ -68,7 +69,7 @@ inline Arc pointOnCircleArc(double d, double phi, double radius, double dist_max
   if (d + radius < dist_max) return Arc::all();
   const double s = (dist_max * dist_max - (d - radius) * (d - radius)) *
                    ((d + radius) * (d + radius) - dist_max * dist_max);
-  return Arc{phi, std::atan2(std::sqrt(std::max(0.0, s)), d * d + radius * radius - dist_max * dist_max)};
+  return Arc{phi, arcTan2(std::sqrt(std::max(0.0, s)), d * d + radius * radius - dist_max * dist_max)};
 }
 
 /// Does the open arc meet the closed interval [a, b] (b - a <= 2*pi), modulo 2*pi?

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "scara_planner/collision.hpp"
+#include "scara_planner/detail/trig.hpp"
 #include "scara_planner/grid.hpp"
 
 namespace scara_planner {
@@ -133,9 +134,8 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
   const double l1 = robot.link_length[0];
   const double l2 = robot.link_length[1];
   g.d = std::hypot(c.x, c.y);
-  g.phi = std::atan2(c.y, c.x);
-  g.cos_phi = std::cos(g.phi);
-  g.sin_phi = std::sin(g.phi);
+  g.phi = arcTan2(c.y, c.x);
+  sinCos(g.phi, &g.sin_phi, &g.cos_phi);
   g.rho1 = c.radius + robot.link_radius[0] + clearance + inflation;
   g.rho2 = c.radius + robot.link_radius[1] + clearance + inflation;
   g.upper = sweptSegmentArc(g.d, g.phi, l1, g.rho1);
@@ -159,7 +159,9 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
     if (c2 >= -1.0 - 1e-12 && c2 <= 1.0 + 1e-12) {
       const double q2 = std::acos(std::max(-1.0, std::min(1.0, c2)));
       for (double s : {q2, -q2}) {
-        const double tau = std::atan2(l2 * std::sin(s), l1 + l2 * std::cos(s));
+        double sin_s, cos_s;
+        sinCos(s, &sin_s, &cos_s);
+        const double tau = arcTan2(l2 * sin_s, l1 + l2 * cos_s);
         const double q1 = g.phi - tau + (i == 2 ? kPi : 0.0);
         addCritical(&g, s, q1, r2, robot.limits[0].lower);
       }
@@ -169,9 +171,10 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
       const double s0 = std::asin(std::min(1.0, t / l1));
       for (double s : {s0, kPi - s0, -s0, s0 - kPi}) {
         // Foot of the perpendicular from the base onto the forearm line, at q1 = 0.
-        const double sn = std::sin(s);
+        double sn, cs;
+        sinCos(s, &sn, &cs);
         // Either side of the capsule may be the tangent one: both q1 candidates are kept.
-        const double nu_dir = std::atan2(-std::cos(s) * sn, sn * sn);
+        const double nu_dir = arcTan2(-cs * sn, sn * sn);
         addCritical(&g, s, g.phi - nu_dir, r2, robot.limits[0].lower);
         addCritical(&g, s, g.phi - nu_dir + kPi, r2, robot.limits[0].lower);
       }
@@ -197,15 +200,14 @@ struct EdgeSpans {
 /// the elbow, so the colliding forearm directions are one open arc).
 inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q1, EdgeSpans* out) {
   const double l1 = robot.link_length[0];
-  out->cos_q1 = std::cos(q1);
-  out->sin_q1 = std::sin(q1);
+  sinCos(q1, &out->sin_q1, &out->cos_q1);
   out->all = false;
   out->arc = false;
   out->spans.n = 0;
   const double vx = g.d * g.cos_phi - l1 * out->cos_q1;
   const double vy = g.d * g.sin_phi - l1 * out->sin_q1;
-  const double reach = std::hypot(vx, vy);
-  const Arc arc = sweptSegmentArc(reach, std::atan2(vy, vx), robot.link_length[1], g.rho2);
+  const double reach = std::sqrt(vx * vx + vy * vy);  // metres: no overflow for hypot to avoid
+  const Arc arc = sweptSegmentArc(reach, arcTan2(vy, vx), robot.link_length[1], g.rho2);
   if (arc.empty()) return;
   if (arc.full()) {
     out->all = true;
@@ -357,7 +359,8 @@ class ColumnRasterizer {
     CircleArc arc;
     arc.d = g_.d;
     arc.width = b - a;
-    arc.cos_width = std::cos(arc.width);
+    double sin_width;
+    sinCos(arc.width, &sin_width, &arc.cos_width);
     arc.u_lo = Point2(cp * right.cos_q1 + spn * right.sin_q1, spn * right.cos_q1 - cp * right.sin_q1);
     arc.u_hi = Point2(cp * left.cos_q1 + spn * left.sin_q1, spn * left.cos_q1 - cp * left.sin_q1);
     const double l1 = robot_.link_length[0];
@@ -380,7 +383,9 @@ class ColumnRasterizer {
       const double mid = 0.5 * (lo + hi);
       bool hit = left.spans.covers(mid) || right.spans.covers(mid);
       if (!hit) {
-        const Point2 tip0 = elbow0 + l2 * Point2(std::cos(mid), std::sin(mid));
+        double sin_mid, cos_mid;
+        sinCos(mid, &sin_mid, &cos_mid);
+        const Point2 tip0 = elbow0 + l2 * Point2(cos_mid, sin_mid);
         const double dm = bounded ? pointSegmentDistance(arc_mid, elbow0, tip0) : 0.0;
         if (bounded && dm < g_.rho2) {
           hit = true;
