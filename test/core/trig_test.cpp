@@ -103,7 +103,7 @@ TEST(Trig, ArcTan2SignsZerosAndNonFiniteArgumentsAreTheLibrarys) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const double cases[][2] = {{0.0, 0.0},  {-0.0, 0.0}, {0.0, -0.0}, {-0.0, -0.0}, {inf, 1.0},
                              {1.0, -inf}, {-inf, inf}, {nan, 1.0},  {1.0, nan},   {1.0, 0.0},
-                             {-1.0, 0.0}, {0.0, -2.0}, {-0.0, -2.0}, {1e-310, -1.0}};
+                             {-1.0, 0.0}, {0.0, -2.0}, {-0.0, -2.0}, {1e-310, -1.0}, {1e308, 1.7e308}, {-1.5e308, 1e-300}};
   for (const auto& yx : cases) {
     const double got = sp::detail::arcTan2(yx[0], yx[1]);
     const double want = std::atan2(yx[0], yx[1]);

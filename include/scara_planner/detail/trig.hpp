@@ -71,9 +71,10 @@ inline void sinCos(double x, double* s, double* c) {
   *c = ((q + 1) & 2) ? -c_sel : c_sel;
 }
 
-/// atan(t) for 0 <= t <= 1: Cephes' rational approximation (its published coefficients) after
-/// reducing t above 0.66 to (t - 1) / (t + 1) around pi / 4.
-inline double atanUnit(double t) {
+/// atan(num / den) for 0 <= num <= den, den > 0: Cephes' rational approximation of atan on
+/// |t| <= 0.66 (its published coefficients); a ratio above 0.66 is taken as pi / 4 plus the
+/// atan of (num - den) / (num + den), which is one division, not two.
+inline double atanRatio(double num, double den) {
   constexpr double P0 = -8.750608600031904122785e-01, P1 = -1.615753718733365076637e+01,
                    P2 = -7.500855792314704667340e+01, P3 = -1.228866684490136173410e+02,
                    P4 = -6.485021904942025371773e+01;
@@ -82,11 +83,13 @@ inline double atanUnit(double t) {
                    Q4 = 1.945506571482613964425e+02;
   constexpr double kPio4 = 7.85398163397448278999e-01;
   constexpr double kPio4Lo = 3.061616997868382943065e-17;  // pi/4 - kPio4
-  double base = 0.0, base_lo = 0.0;
-  if (t > 0.66) {
-    t = (t - 1.0) / (t + 1.0);
+  double t, base = 0.0, base_lo = 0.0;
+  if (num > 0.66 * den) {
+    t = (num - den) / (num + den);
     base = kPio4;
     base_lo = kPio4Lo;
+  } else {
+    t = num / den;
   }
   const double z = t * t;
   const double p = (((P0 * z + P1) * z + P2) * z + P3) * z + P4;
@@ -100,12 +103,13 @@ inline double arcTan2(double y, double x) {
   constexpr double kPio2 = 1.57079632679489655800e+00, kPio2Lo = 6.12323399573676603587e-17;
   constexpr double kPi = 3.14159265358979311600e+00, kPiLo = 1.22464679914735317720e-16;
   const double ax = std::fabs(x), ay = std::fabs(y);
-  if (!(ax + ay > 0.0) || !(ax + ay <= 1.7e308)) return std::atan2(y, x);
+  // Beyond 1e300 the sum num + den could overflow: the library's answer.
+  if (!(ax + ay > 0.0) || !(ax <= 1e300 && ay <= 1e300)) return std::atan2(y, x);
   double a;
   if (ay <= ax) {
-    a = atanUnit(ay / ax);
+    a = atanRatio(ay, ax);
   } else {
-    a = kPio2 - (atanUnit(ax / ay) - kPio2Lo);
+    a = kPio2 - (atanRatio(ax, ay) - kPio2Lo);
   }
   if (x < 0.0) a = kPi - (a - kPiLo);
   return std::signbit(y) ? -a : a;
