@@ -24,14 +24,17 @@ inline double pointSegmentDistance(const Point2& p, const Point2& a, const Point
   return (p - (a + t * ab)).norm();
 }
 
-/// Signed distance margin of configuration q to one circle: min over both links of
+/// Signed distance margin of an arm pose to one circle: min over both links of
 /// (centre-to-segment distance - circle radius - link radius - clearance). Negative = collision.
-inline double configurationMargin(const Robot& robot, const CircleObstacle& c, double clearance, const JointVector& q) {
-  const ArmPose pose = forwardKinematics(robot, q);
+inline double configurationMargin(const Robot& robot, const ArmPose& pose, const CircleObstacle& c, double clearance) {
   const Point2 centre(c.x, c.y);
   const double m1 = pointSegmentDistance(centre, Point2::Zero(), pose.elbow) - (c.radius + robot.link_radius[0] + clearance);
   const double m2 = pointSegmentDistance(centre, pose.elbow, pose.tip) - (c.radius + robot.link_radius[1] + clearance);
   return std::min(m1, m2);
+}
+/// The same for a configuration q (its pose computed here).
+inline double configurationMargin(const Robot& robot, const CircleObstacle& c, double clearance, const JointVector& q) {
+  return configurationMargin(robot, forwardKinematics(robot, q), c, clearance);
 }
 
 namespace detail {

@@ -306,8 +306,10 @@ class ObstacleMap {
   /// Smallest margin over all circles (metres, +inf without circles).
   double minimumMargin(const JointVector& q) const {
     double m = std::numeric_limits<double>::infinity();
+    if (active_count_ == 0) return m;
+    const ArmPose pose = forwardKinematics(robot_, q);
     for (const Slot& s : slots_)
-      if (s.active) m = std::min(m, configurationMargin(robot_, s.circle, options_.clearance, q));
+      if (s.active) m = std::min(m, configurationMargin(robot_, pose, s.circle, options_.clearance));
     return m;
   }
 
@@ -369,9 +371,16 @@ class ObstacleMap {
       detail::setBorder(bordered_.data(), bordered_.size(), grid_.cols(), grid_.rows());
     } else {
       if (empty_) return;
-      for (std::size_t k = 0; k < dirty_.size(); ++k)
-        for (std::uint64_t w = dirty_[k]; w != 0; w &= w - 1)
-          clearColumnBits(static_cast<int>(k * 64) + __builtin_ctzll(w));
+      for (std::size_t k = 0; k < dirty_.size(); ++k) {
+        for (std::uint64_t todo = dirty_[k]; todo != 0;) {
+          // One run of adjacent written columns, cleared as one range in each bitmap.
+          const unsigned lo = static_cast<unsigned>(__builtin_ctzll(todo));
+          const std::uint64_t from_lo = todo >> lo;
+          const unsigned len = ~from_lo == 0 ? 64u - lo : static_cast<unsigned>(__builtin_ctzll(~from_lo));
+          todo &= len + lo >= 64 ? 0 : ~0ull << (lo + len);
+          clearColumnRunBits(static_cast<int>(k * 64 + lo), static_cast<int>(k * 64 + lo + len - 1));
+        }
+      }
     }
     std::memset(bands_.data(), 0, bands_.size() * sizeof(std::uint64_t));
     zero(&dirty_);
@@ -473,7 +482,7 @@ class ObstacleMap {
     // edge or centre), by the division itself, so that the rows are the division's.
     auto rowCoordinate = [&](double x) {
       const double t = (x - lo) * inv_step;
-      return std::fabs(2.0 * t - std::nearbyint(2.0 * t)) < 1e-6 ? (x - lo) / step : t;
+      return std::fabs(2.0 * t - detail::roundNearest(2.0 * t)) < 1e-6 ? (x - lo) / step : t;
     };
     detail::ColumnRasterizer raster(robot_, g, grid_, options_.mode, links);
     detail::SpanList spans;
@@ -531,6 +540,21 @@ class ObstacleMap {
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
     detail::clearBitRange(bordered_.data(), at, at + n2 - 1);
+  }
+
+  /// Frees the cells of columns [first, last] in both bitmaps: one range each, and in the
+  /// bordered one the border bits between the columns set again.
+  void clearColumnRunBits(int first, int last) {
+    const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+    detail::clearBitRange(bits_.data(), static_cast<std::size_t>(first) * n2, (static_cast<std::size_t>(last) + 1) * n2 - 1);
+    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
+    const int rows = static_cast<int>(n2);
+    detail::clearBitRange(bordered_.data(), static_cast<std::size_t>(b.at(first, 0)),
+                          static_cast<std::size_t>(b.at(last, rows - 1)));
+    for (int col = first; col < last; ++col) {
+      const std::size_t end = static_cast<std::size_t>(b.at(col, rows));  // and the next column's first
+      detail::setBitRange(bordered_.data(), end, end + 1);
+    }
   }
 
   /// Frees every cell of one column (nothing to do if none was written since the last time).

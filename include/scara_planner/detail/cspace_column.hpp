@@ -306,7 +306,7 @@ class ColumnRasterizer {
     const double nearest = 0.5 * (left.reach + right.reach - l1w);
     if (!(nearest > 0.0) || !(w + l1w / nearest < 0.5 * kPi)) return false;
     // Right's branch next to left's: the quotient lies within 1/4 of an integer (see above).
-    const double j = std::nearbyint((left.m - right.m) * kInvTwoPi);
+    const double j = roundNearest((left.m - right.m) * kInvTwoPi);
     const double rm = right.m + j * kTwoPi;
     const bool lo_left = left.m - left.half <= rm - right.half;
     const bool hi_left = left.m + left.half >= rm + right.half;
