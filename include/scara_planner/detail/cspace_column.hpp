@@ -157,22 +157,27 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
     // (a) tip at distance t from the base, pointing at the centre (or away when t = rho - d).
     const double c2 = (t * t - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     if (c2 >= -1.0 - 1e-12 && c2 <= 1.0 + 1e-12) {
-      const double q2 = std::acos(std::max(-1.0, std::min(1.0, c2)));
-      for (double s : {q2, -q2}) {
-        double sin_s, cos_s;
-        sinCos(s, &sin_s, &cos_s);
-        const double tau = arcTan2(l2 * sin_s, l1 + l2 * cos_s);
+      const double cq = std::max(-1.0, std::min(1.0, c2));
+      const double q2 = std::acos(cq);
+      // sin and cos of +-q2 without evaluating them: cq and +-sqrt(1 - cq^2), the square
+      // written as a product so that it keeps its precision near cq = +-1.
+      const double sq = std::sqrt((1.0 - cq) * (1.0 + cq));
+      for (int sign : {1, -1}) {
+        const double tau = arcTan2(l2 * (sign * sq), l1 + l2 * cq);
         const double q1 = g.phi - tau + (i == 2 ? kPi : 0.0);
-        addCritical(&g, s, q1, r2, robot.limits[0].lower);
+        addCritical(&g, sign * q2, q1, r2, robot.limits[0].lower);
       }
     }
     // (b) the forearm's line at distance t from the base (one side of the capsule tangent).
     if (t <= l1) {
-      const double s0 = std::asin(std::min(1.0, t / l1));
-      for (double s : {s0, kPi - s0, -s0, s0 - kPi}) {
+      const double u = std::min(1.0, t / l1);
+      const double s0 = std::asin(u);
+      const double cu = std::sqrt((1.0 - u) * (1.0 + u));  // cos(s0), as above
+      // The four angles with sine +-u, each with its sine and cosine.
+      const double angles[4][3] = {{s0, u, cu}, {kPi - s0, u, -cu}, {-s0, -u, cu}, {s0 - kPi, -u, -cu}};
+      for (const auto& a : angles) {
+        const double s = a[0], sn = a[1], cs = a[2];
         // Foot of the perpendicular from the base onto the forearm line, at q1 = 0.
-        double sn, cs;
-        sinCos(s, &sn, &cs);
         // Either side of the capsule may be the tangent one: both q1 candidates are kept.
         const double nu_dir = arcTan2(-cs * sn, sn * sn);
         addCritical(&g, s, g.phi - nu_dir, r2, robot.limits[0].lower);
