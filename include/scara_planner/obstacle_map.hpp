@@ -374,11 +374,9 @@ class ObstacleMap {
       for (std::size_t k = 0; k < dirty_.size(); ++k) {
         for (std::uint64_t todo = dirty_[k]; todo != 0;) {
           // One run of adjacent written columns, cleared as one range in each bitmap.
-          const unsigned lo = static_cast<unsigned>(__builtin_ctzll(todo));
-          const std::uint64_t from_lo = todo >> lo;
-          const unsigned len = ~from_lo == 0 ? 64u - lo : static_cast<unsigned>(__builtin_ctzll(~from_lo));
-          todo &= len + lo >= 64 ? 0 : ~0ull << (lo + len);
-          clearColumnRunBits(static_cast<int>(k * 64 + lo), static_cast<int>(k * 64 + lo + len - 1));
+          unsigned lo = 0, len = 0;
+          detail::popBitRun(&todo, &lo, &len);
+          clearColumnBits(static_cast<int>(k * 64 + lo), static_cast<int>(k * 64 + lo + len - 1));
         }
       }
     }
@@ -434,10 +432,8 @@ class ObstacleMap {
       while (todo != 0) {
         // One run of adjacent columns: contiguous in both column-major layouts (in the
         // bordered one with the border bits between them, which are set anyway).
-        const unsigned lo = static_cast<unsigned>(__builtin_ctzll(todo));
-        const std::uint64_t from_lo = todo >> lo;
-        const unsigned len = ~from_lo == 0 ? 64u - lo : static_cast<unsigned>(__builtin_ctzll(~from_lo));
-        todo &= len + lo >= 64 ? 0 : ~0ull << (lo + len);
+        unsigned lo = 0, len = 0;
+        detail::popBitRun(&todo, &lo, &len);
         const std::size_t f = k * 64 + lo, l = f + len - 1;
         detail::setBitRange(bits_.data(), f * n2, (l + 1) * n2 - 1);
         detail::setBitRange(bordered_.data(), static_cast<std::size_t>(b.at(static_cast<int>(f), 0)),
@@ -532,19 +528,10 @@ class ObstacleMap {
     });
   }
 
-  /// Frees the cells of one column in both bitmaps (not in the band summary; dirty_ as it was).
-  void clearColumnBits(int col) {
-    const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
-    const std::size_t base = static_cast<std::size_t>(col) * n2;
-    detail::clearBitRange(bits_.data(), base, base + n2 - 1);
-    const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
-    const std::size_t at = static_cast<std::size_t>(b.at(col, 0));
-    detail::clearBitRange(bordered_.data(), at, at + n2 - 1);
-  }
-
   /// Frees the cells of columns [first, last] in both bitmaps: one range each, and in the
-  /// bordered one the border bits between the columns set again.
-  void clearColumnRunBits(int first, int last) {
+  /// bordered one the border bits between the columns set again (not in the band summary;
+  /// dirty_ as it was).
+  void clearColumnBits(int first, int last) {
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
     detail::clearBitRange(bits_.data(), static_cast<std::size_t>(first) * n2, (static_cast<std::size_t>(last) + 1) * n2 - 1);
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
@@ -561,7 +548,7 @@ class ObstacleMap {
   void clearColumn(int col) {
     if (!testColumn(dirty_, col)) return;
     resetColumn(&dirty_, col);
-    clearColumnBits(col);
+    clearColumnBits(col, col);
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
     for (std::size_t k = static_cast<std::size_t>(col >> 6); k < bands_.size(); k += block_cols)
       bands_[k] &= ~(1ull << (col & 63));

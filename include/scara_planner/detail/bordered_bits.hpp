@@ -105,6 +105,15 @@ inline void setBitRange(std::uint64_t* w, std::size_t first, std::size_t last) {
   w[lw] |= lmask;
 }
 
+/// Takes the lowest run of adjacent set bits off *todo (not 0): its first bit *lo and its
+/// length *len.
+inline void popBitRun(std::uint64_t* todo, unsigned* lo, unsigned* len) {
+  *lo = static_cast<unsigned>(__builtin_ctzll(*todo));
+  const std::uint64_t from_lo = *todo >> *lo;
+  *len = ~from_lo == 0 ? 64u - *lo : static_cast<unsigned>(__builtin_ctzll(~from_lo));
+  *todo &= *len + *lo >= 64 ? 0 : ~0ull << (*lo + *len);
+}
+
 /// Clears bits [first, last] (inclusive) of w.
 inline void clearBitRange(std::uint64_t* w, std::size_t first, std::size_t last) {
   const std::size_t fw = first >> 6, lw = last >> 6;

@@ -1,6 +1,6 @@
 // The sine, cosine and two-argument arc tangent of the C-space's per-column arithmetic, written
-// out so that they cost less than a general libm call (the C-space makes about a hundred per
-// column sweep of a circle): the angles here are joint angles and directions, a few turns at
+// out so that they cost less than a general libm call (the C-space makes a few per column edge
+// and circle): the angles here are joint angles and directions, a few turns at
 // most, and no call needs errno, a rounding mode other than the default, or the handling of huge
 // arguments (those go to the library). A side effect: the cells no longer depend on which C
 // library (glibc, newlib, a vendor's) rounds the last bit, only on the compiler's arithmetic.
