@@ -89,6 +89,7 @@ class GuardedBits {
     dirty_ = filled_ + block_words_;
     ones_ = dirty_ + block_words_;
     bands_n_ = (rows + 63) / 64;
+    unfilled_ = static_cast<std::int64_t>(bands_n_) * block_cols_;
     band_skip_words_ = (block_cols_ + 63) / 64;
     col_skip_words_ = (bands_n_ + 63) / 64;
     band_skip_ = ones_ + block_words_;
@@ -115,6 +116,7 @@ class GuardedBits {
     }
     if (!row_border_set) setBorder(row_w_, per_, n2, n1);
     std::memset(filled_, 0, block_words_ * sizeof(std::uint64_t));
+    unfilled_ = static_cast<std::int64_t>(bands_n_) * block_cols_;
     if (!row_words_known) {
       std::memset(dirty_, 0xFF, block_words_ * sizeof(std::uint64_t));
       std::memset(ones_, 0, block_words_ * sizeof(std::uint64_t));
@@ -125,6 +127,7 @@ class GuardedBits {
   /// Fills the row-major blocks holding rows [row_lo, row_hi] x columns [col_lo, col_hi]
   /// (clamped to the grid; the border needs none).
   void ensureRows(int row_lo, int row_hi, int col_lo, int col_hi) {
+    if (allFilled()) return;  // (a small grid's one block, after the first fill)
     row_lo = row_lo < 0 ? 0 : row_lo;
     row_hi = row_hi >= rows_ ? rows_ - 1 : row_hi;
     col_lo = col_lo < 0 ? 0 : col_lo;
@@ -142,6 +145,7 @@ class GuardedBits {
   /// hold column col (clamped to the grid): what a run along q1 needs when its window moves on
   /// by 64 columns.
   void ensureColumn(int band_lo, int band_hi, int col) {
+    if (allFilled()) return;
     col = col < 0 ? 0 : (col >= cols_ ? cols_ - 1 : col);
     const int bc = col >> 6;
     for (int band = band_lo; band <= band_hi; ++band) {
@@ -197,6 +201,10 @@ class GuardedBits {
     return -1;
   }
 
+  /// Every row-major block is filled (ensureRows() and ensureColumn() have nothing to do).
+  bool allFilled() const { return unfilled_ == 0; }
+  /// Every block holds a blocked cell (so nextBusy() and prevBusy() return m itself).
+  bool everyBlockBusy() const { return every_block_busy_; }
   int cols() const { return cols_; }
   int rows() const { return rows_; }
   const BorderedBits& byCol() const { return by_col_; }
@@ -243,6 +251,7 @@ class GuardedBits {
       ones_[w] &= ~bit;
     }
     filled_[w] |= bit;
+    --unfilled_;
   }
 
   /// Sets the block summaries: a block holds a blocked cell when the caller's band summary
@@ -252,6 +261,7 @@ class GuardedBits {
                 (static_cast<std::size_t>(bands_n_) * static_cast<std::size_t>(band_skip_words_) +
                  static_cast<std::size_t>(block_cols_) * static_cast<std::size_t>(col_skip_words_)) *
                     sizeof(std::uint64_t));
+    std::int64_t busy_blocks = 0;
     for (int band = 0; band < bands_n_; ++band) {
       const int r0 = 64 * band;
       const std::uint64_t row_mask = lowBits(rows_ - r0 < 64 ? rows_ - r0 : 64);
@@ -266,10 +276,12 @@ class GuardedBits {
           busy = any != 0;
         }
         if (!busy) continue;
+        ++busy_blocks;
         band_skip_[band * band_skip_words_ + (bc >> 6)] |= 1ull << (bc & 63);
         col_skip_[bc * col_skip_words_ + (band >> 6)] |= 1ull << (band & 63);
       }
     }
+    every_block_busy_ = busy_blocks == static_cast<std::int64_t>(bands_n_) * block_cols_;
   }
 
   BorderedBits by_col_, by_row_;
@@ -281,6 +293,8 @@ class GuardedBits {
   std::uint64_t* dirty_ = nullptr;
   std::uint64_t* ones_ = nullptr;
   std::size_t block_words_ = 0;  // words of each of the three
+  std::int64_t unfilled_ = 0;    // blocks not filled for this search
+  bool every_block_busy_ = false;  // the summaries show no free block: nothing to skip
   // The block summaries (see buildSummaries()): per band band_skip_words_ words over the block
   // columns, then per block column col_skip_words_ words over the bands.
   std::uint64_t* band_skip_ = nullptr;
@@ -369,12 +383,15 @@ class Jumper {
     std::int64_t j = i + 1;  // the cell one step ahead, bit 0 of each window
     int m = minor + 1;       // its minor coordinate
     LineWords c, l, r;       // the run's line and the two beside it, windows at j, j - s, j + s
-    int group_lo = 0, group_hi = 0;  // for kRows also the bands ensureColumn() fills
-    b_->groupsAround<kRows>(line, &group_lo, &group_hi);
+    // The summaries' groups, for the skips and (kRows) the bands ensureColumn() fills; neither
+    // needs them when every block is busy and (kRows) filled.
+    const bool skips = !b_->everyBlockBusy();
+    int group_lo = 0, group_hi = 0;
+    if (skips || (kRows && !b_->allFilled())) b_->groupsAround<kRows>(line, &group_lo, &group_hi);
     const int length = kRows ? b_->cols() : b_->rows();
     bool fresh = true;  // the windows must be loaded (first, or after a skip)
     for (std::uint32_t k0 = 1;; j += 64, k0 += 64, m += 64) {
-      if (m < length) {
+      if (skips && m < length) {
         const int busy = b_->nextBusy<kRows>(group_lo, group_hi, m);
         if (busy > m) {  // cells m .. busy - 1 hold no event but perhaps the goal
           const std::int64_t dg = goal - j;
@@ -433,11 +450,12 @@ class Jumper {
     // Windows at lo = j - 63: the run's line at lo, the lines beside it one bit lower
     // (lo - s - 1, lo + s - 1), so that bits(1) is the cell beside and bits(0) the one before it.
     LineWords c, l, r;
-    int group_lo = 0, group_hi = 0;  // for kRows also the bands ensureColumn() fills
-    b_->groupsAround<kRows>(line, &group_lo, &group_hi);
+    const bool skips = !b_->everyBlockBusy();  // the groups as in forward()
+    int group_lo = 0, group_hi = 0;
+    if (skips || (kRows && !b_->allFilled())) b_->groupsAround<kRows>(line, &group_lo, &group_hi);
     bool fresh = true;
     for (std::uint32_t k0 = 1;; j -= 64, k0 += 64, m -= 64) {
-      if (m >= 0) {
+      if (skips && m >= 0) {
         const int busy = b_->prevBusy<kRows>(group_lo, group_hi, m);
         if (busy < m) {  // cells busy + 1 .. m hold no event but perhaps the goal
           const std::int64_t dg = j - goal;
