@@ -131,7 +131,7 @@ class ObstacleMap {
         markPending(cr.first, cr.last);
         continue;
       }
-      for (int col = cr.first; col <= cr.last; ++col) clearColumn(col);
+      clearColumns(cr.first, cr.last);
       // Re-rasterise every other circle over the part of its footprint that was cleared.
       for (const Slot& other : slots_) {
         if (!other.active) continue;
@@ -275,15 +275,8 @@ class ObstacleMap {
     last_col = last_col < grid_.cols() - 1 ? last_col : grid_.cols() - 1;
     bool changed = false;
     for (int a = pendingAtOrAbove(first_col); a <= last_col; a = pendingAtOrAbove(a)) {
-      int b = a;
-      while (b < last_col && pending(b + 1)) ++b;
-      for (int col = a; col <= b; ++col) {
-        resetColumn(&pending_, col);
-        if (!testColumn(fenced_, col)) --unfenced_count_;
-        resetColumn(&fenced_, col);
-        clearColumn(col);
-      }
-      pending_count_ -= static_cast<std::size_t>(b - a + 1);
+      const int b = std::min(last_col, pendingRunEnd(a));
+      takePending(a, b);
       for (const Slot& s : slots_) {
         if (!s.active) continue;
         for (int k = 0; k < s.n_ranges; ++k) {
@@ -348,9 +341,6 @@ class ObstacleMap {
 
   static bool testColumn(const Buffer<std::uint64_t, kColumnWords>& set, int col) {
     return (set.data()[static_cast<std::size_t>(col) >> 6] >> (static_cast<unsigned>(col) & 63u)) & 1u;
-  }
-  static void resetColumn(Buffer<std::uint64_t, kColumnWords>* set, int col) {
-    set->data()[static_cast<std::size_t>(col) >> 6] &= ~(1ull << (static_cast<unsigned>(col) & 63u));
   }
   static void zero(Buffer<std::uint64_t, kColumnWords>* set) {
     std::memset(set->data(), 0, set->size() * sizeof(std::uint64_t));
@@ -544,14 +534,57 @@ class ObstacleMap {
     }
   }
 
-  /// Frees every cell of one column (nothing to do if none was written since the last time).
-  void clearColumn(int col) {
-    if (!testColumn(dirty_, col)) return;
-    resetColumn(&dirty_, col);
-    clearColumnBits(col, col);
+  /// The last column of the run of pending columns that starts at pending column a.
+  int pendingRunEnd(int a) const {
+    std::size_t w = static_cast<std::size_t>(a) >> 6;
+    std::uint64_t v = ~pending_.data()[w] & (~0ull << (static_cast<unsigned>(a) & 63u));
+    while (v == 0) {
+      if (++w >= pending_.size()) return grid_.cols() - 1;
+      v = ~pending_.data()[w];
+    }
+    return static_cast<int>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(v))) - 1;
+  }
+
+  /// Columns [a, b], all pending, are about to be rasterised: they are no longer pending nor
+  /// fenced, and the cells written in them before are freed.
+  void takePending(int a, int b) {
+    forColumnWords(a, b, [&](std::size_t w, std::uint64_t m) {
+      pending_.data()[w] &= ~m;
+      unfenced_count_ -= static_cast<std::size_t>(__builtin_popcountll(m & ~fenced_.data()[w]));
+      fenced_.data()[w] &= ~m;
+    });
+    pending_count_ -= static_cast<std::size_t>(b - a + 1);
+    clearColumns(a, b);
+  }
+
+  /// Frees every cell of columns [first, last] (those written since the last time: one run of
+  /// adjacent dirty columns at a time) and their bits in the band summary.
+  void clearColumns(int first, int last) {
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
-    for (std::size_t k = static_cast<std::size_t>(col >> 6); k < bands_.size(); k += block_cols)
-      bands_[k] &= ~(1ull << (col & 63));
+    forColumnWords(first, last, [&](std::size_t w, std::uint64_t m) {
+      std::uint64_t d = dirty_.data()[w] & m;
+      if (d == 0) return;
+      dirty_.data()[w] &= ~d;
+      for (std::size_t k = w; k < bands_.size(); k += block_cols) bands_.data()[k] &= ~d;
+      while (d != 0) {
+        unsigned lo, len;
+        detail::popBitRun(&d, &lo, &len);
+        const int col = static_cast<int>(64 * w + lo);
+        clearColumnBits(col, col + static_cast<int>(len) - 1);
+      }
+    });
+  }
+
+  /// Calls f(w, mask) for each word w of a column set holding columns of [first, last], mask
+  /// their bits in it.
+  template <typename F>
+  static void forColumnWords(int first, int last, F&& f) {
+    const std::size_t wa = static_cast<std::size_t>(first) >> 6, wb = static_cast<std::size_t>(last) >> 6;
+    for (std::size_t w = wa; w <= wb; ++w) {
+      const unsigned lo = w == wa ? static_cast<unsigned>(first) & 63u : 0u;
+      const unsigned hi = w == wb ? static_cast<unsigned>(last) & 63u : 63u;
+      f(w, (~0ull << lo) & (~0ull >> (63u - hi)));
+    }
   }
 
   Robot robot_{};
