@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/trig.hpp"
@@ -98,12 +99,24 @@ struct CircleGeometry {
   static constexpr int kMaxTangencyQ1 = 32;
   int n_tangency_q1 = 0;
   double tangency_q1[kMaxTangencyQ1];
+  /// The least and greatest of critical_q1 and tangency_q1 (an empty range when there are
+  /// none), which tell the columns a 2 pi shift of one could land in (see wrapsInto()).
+  double critical_min = std::numeric_limits<double>::infinity();
+  double critical_max = -std::numeric_limits<double>::infinity();
 };
 
 /// Is x, x + 2 pi or x - 2 pi within [a - slack, b + slack]?
 inline bool withinColumn(double x, double a, double b, double slack) {
   return (x >= a - slack && x <= b + slack) || (x + kTwoPi >= a - slack && x + kTwoPi <= b + slack) ||
          (x - kTwoPi >= a - slack && x - kTwoPi <= b + slack);
+}
+
+/// May x + 2 pi or x - 2 pi be within [a - slack, b + slack] for some x in [lo, hi]? When not,
+/// withinColumn(x, a, b, slack) is x's own test: the shifted ones fail by a margin far above
+/// their rounding.
+inline bool wrapsInto(double lo, double hi, double a, double b, double slack) {
+  constexpr double kMargin = 1e-6;
+  return (lo + kTwoPi) - kMargin <= b + slack || (hi - kTwoPi) + kMargin >= a - slack;
 }
 
 /// Copies x + 2*pi*k for every k that lands in [lo, hi] (with slack) into the critical list.
@@ -114,6 +127,8 @@ inline void addCritical(CircleGeometry* g, double q2, double q1, const JointRang
   // is taken for a hull column (see ColumnRasterizer::hullColumn).
   if (g->n_tangency_q1 < CircleGeometry::kMaxTangencyQ1) g->tangency_q1[g->n_tangency_q1] = q1;
   ++g->n_tangency_q1;
+  g->critical_min = std::min(g->critical_min, q1);
+  g->critical_max = std::max(g->critical_max, q1);
   const double k0 = std::ceil((r2.lower - slack - q2) / kTwoPi);
   for (double k = k0;; k += 1.0) {
     const double v = q2 + k * kTwoPi;
@@ -303,8 +318,14 @@ class ColumnRasterizer {
     if (!left.arc || !right.arc || g_.n_tangency_q1 > CircleGeometry::kMaxTangencyQ1) return false;
     if (!arcContains(g_.forearm_reach, a) || !arcContains(g_.forearm_reach, b)) return false;
     constexpr double kSlack = 1e-9;  // as for critical_q1 in projectColumn()
-    for (int i = 0; i < g_.n_tangency_q1; ++i)
-      if (withinColumn(g_.tangency_q1[i], a, b, kSlack)) return false;
+    if (wrapsInto(g_.critical_min, g_.critical_max, a, b, kSlack)) {
+      for (int i = 0; i < g_.n_tangency_q1; ++i)
+        if (withinColumn(g_.tangency_q1[i], a, b, kSlack)) return false;
+    } else {
+      const double lo = a - kSlack, hi = b + kSlack;
+      for (int i = 0; i < g_.n_tangency_q1; ++i)
+        if (g_.tangency_q1[i] >= lo && g_.tangency_q1[i] <= hi) return false;
+    }
     const double w = b - a;
     const double l1w = robot_.link_length[0] * w;
     // |centre - elbow(q1)| >= reach(a) - l1 (q1 - a) and >= reach(b) - l1 (b - q1).
@@ -353,9 +374,12 @@ class ColumnRasterizer {
     // Candidates are wrapped into [q1 lower, q1 lower + 2 pi), which holds [a, b] but for the
     // last column's upper edge of a full-turn joint: test x and x + 2 pi.
     constexpr double kSlack = 1e-9;
-    for (int i = 0; i < g_.n_critical; ++i)
-      if (withinColumn(g_.critical_q1[i], a, b, kSlack))
+    const bool wraps = wrapsInto(g_.critical_min, g_.critical_max, a, b, kSlack);
+    for (int i = 0; i < g_.n_critical; ++i) {
+      const double q1 = g_.critical_q1[i];
+      if (wraps ? withinColumn(q1, a, b, kSlack) : q1 >= a - kSlack && q1 <= b + kSlack)
         brk[nb++] = std::max(r2.lower, std::min(r2.upper, g_.critical_q2[i]));
+    }
     std::sort(brk, brk + nb);
 
     // Seen from the arm's own frame the centre sweeps the arc psi in [phi - b, phi - a]; its end
