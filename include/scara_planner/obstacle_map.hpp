@@ -486,12 +486,12 @@ class ObstacleMap {
         int first, last;
         if (options_.mode == CellMode::kConservative) {
           // Closed rows [j, j+1] meeting the open span (u, v).
-          first = static_cast<int>(std::floor(u));
-          last = static_cast<int>(std::ceil(v)) - 1;
+          first = static_cast<int>(detail::floorValue(u));
+          last = static_cast<int>(detail::ceilValue(v)) - 1;
         } else {
           // Rows whose centre j + 0.5 lies in (u, v).
-          first = static_cast<int>(std::floor(u - 0.5)) + 1;
-          last = static_cast<int>(std::ceil(v - 0.5)) - 1;
+          first = static_cast<int>(detail::floorValue(u - 0.5)) + 1;
+          last = static_cast<int>(detail::ceilValue(v - 0.5)) - 1;
         }
         first = first < 0 ? 0 : first;
         last = last > n2 - 1 ? n2 - 1 : last;

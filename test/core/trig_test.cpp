@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "scara_planner/detail/trig.hpp"
 
@@ -122,6 +123,32 @@ TEST(Trig, RoundNearestTiesToEven) {
   EXPECT_EQ(sp::detail::roundNearest(-2.5), -2.0);
   EXPECT_EQ(sp::detail::roundNearest(2.4999999999999996), 2.0);
   EXPECT_EQ(sp::detail::roundNearest(-63661.97723675814), -63662.0);
+}
+
+TEST(Trig, FloorAndCeilValueAreTheLibrarysForEveryMagnitude) {
+  // Integers, their neighbours, halves, the truncation's limit 2^52 either side, seeded values
+  // of every magnitude; then huge, infinite and NaN arguments (the library's answer).
+  std::vector<double> xs = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.5, -2.5, 1e-300, -1e-300};
+  for (double v : {1.0, 7.0, 4503599627370495.0, 4503599627370496.0, 4503599627370497.0, 9.2e18, 1e300}) {
+    for (double x : {v, std::nextafter(v, 0.0), std::nextafter(v, 2.0 * v + 1.0)}) {
+      xs.push_back(x);
+      xs.push_back(-x);
+    }
+  }
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (double scale : {1e-3, 1.0, 40.0, 2400.0, 1e9, 1e17})
+    for (int i = 0; i < 20000; ++i) xs.push_back(scale * unit(rng));
+  for (double x : xs) {
+    EXPECT_EQ(sp::detail::floorValue(x), std::floor(x)) << x;
+    EXPECT_EQ(sp::detail::ceilValue(x), std::ceil(x)) << x;
+  }
+  for (double x : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(sp::detail::floorValue(x), x);
+    EXPECT_EQ(sp::detail::ceilValue(x), x);
+  }
+  EXPECT_TRUE(std::isnan(sp::detail::floorValue(std::numeric_limits<double>::quiet_NaN())));
+  EXPECT_TRUE(std::isnan(sp::detail::ceilValue(std::numeric_limits<double>::quiet_NaN())));
 }
 
 }  // namespace

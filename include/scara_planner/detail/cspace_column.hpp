@@ -61,7 +61,12 @@ struct SpanList {
   }
   /// Sorts the spans and merges overlapping or touching ones (so each blocked run appears once).
   void normalize() {
-    std::sort(v, v + n, [](const Span& x, const Span& y) { return x.lo < y.lo; });
+    for (int i = 1; i < n; ++i) {  // insertion sort: a column has a span or two, 24 at most
+      const Span x = v[i];
+      int j = i;
+      for (; j > 0 && v[j - 1].lo > x.lo; --j) v[j] = v[j - 1];
+      v[j] = x;
+    }
     int m = 0;
     for (int i = 0; i < n; ++i) {
       if (m > 0 && v[i].lo <= v[m - 1].hi) {
@@ -129,7 +134,7 @@ inline void addCritical(CircleGeometry* g, double q2, double q1, const JointRang
   ++g->n_tangency_q1;
   g->critical_min = std::min(g->critical_min, q1);
   g->critical_max = std::max(g->critical_max, q1);
-  const double k0 = std::ceil((r2.lower - slack - q2) / kTwoPi);
+  const double k0 = ceilValue((r2.lower - slack - q2) / kTwoPi);
   for (double k = k0;; k += 1.0) {
     const double v = q2 + k * kTwoPi;
     if (v > r2.upper + slack) break;
@@ -242,7 +247,7 @@ inline void forearmSpansAt(const Robot& robot, const CircleGeometry& g, double q
   // The first copy that reaches above r.lower, or the one before it (a multiplication, not a
   // division, may round ceil() up by one; the one before lies below the range and blocks no
   // row).
-  const double k0 = std::ceil((r.lower - (m + arc.half)) * kInvTwoPi) - 1.0;
+  const double k0 = ceilValue((r.lower - (m + arc.half)) * kInvTwoPi) - 1.0;
   for (double k = k0;; k += 1.0) {
     const double lo = m - arc.half + k * kTwoPi;
     if (lo >= r.upper) break;
@@ -348,7 +353,7 @@ class ColumnRasterizer {
     const double hi_base = hi_left ? left.m - left.half : right.m - right.half;
     const double lo_k = lo_left ? 0.0 : j, hi_k = hi_left ? 0.0 : j;
     const JointRange& r = robot_.limits[1];
-    const double n0 = std::ceil((r.lower - (hi_m + hi_half)) * kInvTwoPi) - 1.0;  // as in forearmSpansAt()
+    const double n0 = ceilValue((r.lower - (hi_m + hi_half)) * kInvTwoPi) - 1.0;  // as in forearmSpansAt()
     for (double n = n0;; n += 1.0) {
       const double lo = lo_base + (lo_k + n) * kTwoPi;
       if (lo >= r.upper) break;

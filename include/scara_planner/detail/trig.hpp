@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 namespace scara_planner {
 namespace detail {
@@ -26,6 +27,21 @@ constexpr double kReducedRange = 1.0e5;
 inline double roundNearest(double x) {
   constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: x + kShift rounds x's fraction off
   return (x + kShift) - kShift;
+}
+
+/// floor(x) and ceil(x), without the libm-style bit manipulation they compile to on x86-64
+/// targets without SSE4.1: below 2^52 in magnitude by truncation to an integer and a step back
+/// (exact there; only the sign of a zero result may differ), else (large, infinite, NaN) the
+/// library's.
+inline double floorValue(double x) {
+  if (!(std::fabs(x) < 4503599627370496.0)) return std::floor(x);
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));
+  return t > x ? t - 1.0 : t;
+}
+inline double ceilValue(double x) {
+  if (!(std::fabs(x) < 4503599627370496.0)) return std::ceil(x);
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));
+  return t < x ? t + 1.0 : t;
 }
 
 /// sin(r) and cos(r) for |r| <= pi / 4 (+ a little): the odd and even minimax polynomials of
