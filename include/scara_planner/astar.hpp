@@ -562,8 +562,8 @@ SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveC
       return result;
     }
     const CellIndex p = top.cell;
-    const int col = static_cast<int>(p / static_cast<CellIndex>(n2));
-    const int row = static_cast<int>(p - static_cast<CellIndex>(col) * static_cast<CellIndex>(n2));
+    const Cell pc = grid.cell(p);
+    const int col = pc.col, row = pc.row;
     if (col > 0 && col < n1 - 1 && row > 0 && row < n2 - 1)
       expand(std::false_type{}, p, col, row, top.g);
     else

@@ -36,6 +36,27 @@ struct GridSpec {
   }
 };
 
+namespace detail {
+
+/// ceil(2^64 / d) for divideBy(), d >= 2 (0 for d < 2: divideBy() then divides).
+constexpr std::uint64_t divisionInverse(std::uint32_t d) { return d < 2 ? 0 : ~std::uint64_t{0} / d + 1; }
+
+/// n / d for every 32-bit n without a division instruction (tens of cycles of latency on
+/// x86-64), given inverse = divisionInverse(d): the high 64 bits of inverse * n, which equal
+/// the quotient for every 32-bit n and d >= 2 (Lemire, Kaser and Kurz, "Faster remainder by
+/// direct computation", 2019). Without 128-bit integers, and for d < 2, the division itself.
+inline std::uint32_t divideBy(std::uint32_t n, std::uint32_t d, std::uint64_t inverse) {
+#if defined(__SIZEOF_INT128__)
+  __extension__ typedef unsigned __int128 Wide;
+  if (inverse != 0) return static_cast<std::uint32_t>((static_cast<Wide>(inverse) * n) >> 64);
+#else
+  (void)inverse;
+#endif
+  return n / d;
+}
+
+}  // namespace detail
+
 class GridGeometry {
  public:
   /// Builds the geometry. Fails with kInvalidGrid when a step is non-finite or non-positive,
@@ -53,6 +74,7 @@ class GridGeometry {
       const double n = std::round(cells);
       if (n < 1.0 || std::fabs(cells - n) > 1e-9 * n + 1e-9) return Status::kInvalidGrid;
       g.n_[k] = static_cast<int>(n);
+      if (k == 1) g.rows_inverse_ = detail::divisionInverse(static_cast<std::uint32_t>(n));
       g.lower_[k] = r.lower;
       g.step_[k] = r.width() / n;  // exact division of the range, whatever rounding the user's step had
     }
@@ -81,7 +103,7 @@ class GridGeometry {
   }
   Cell cell(CellIndex i) const {
     Cell c;
-    c.col = static_cast<int>(i / static_cast<CellIndex>(n_[1]));
+    c.col = static_cast<int>(detail::divideBy(i, static_cast<std::uint32_t>(n_[1]), rows_inverse_));
     c.row = static_cast<int>(i - static_cast<CellIndex>(c.col) * static_cast<CellIndex>(n_[1]));
     return c;
   }
@@ -148,6 +170,7 @@ class GridGeometry {
   }
 
   int n_[2] = {0, 0};
+  std::uint64_t rows_inverse_ = 0;  // detail::divisionInverse(rows)
   double lower_[2] = {0.0, 0.0};
   double step_[2] = {0.0, 0.0};
 };

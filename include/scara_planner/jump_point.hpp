@@ -659,8 +659,8 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
       result.status = Status::kStopped;
       return result;
     }
-    const int col = static_cast<int>(p / static_cast<CellIndex>(n2));
-    const int row = static_cast<int>(p - static_cast<CellIndex>(col) * static_cast<CellIndex>(n2));
+    const Cell pc = grid.cell(p);
+    const int col = pc.col, row = pc.row;
     const std::int64_t gi = bits.at(col, row);
     const detail::GuardedPos pos{gi, bits.atByRow(col, row), col, row};
     for (unsigned m = detail::successorDirections(bits, gi, d_in); m != 0; m &= m - 1) {
@@ -694,8 +694,8 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   state[start] = Ws::kClosedBit;
   while (head < tail) {
     const CellIndex p = queue[head++].cell;
-    const int col = static_cast<int>(p / static_cast<CellIndex>(n2));
-    const int row = static_cast<int>(p - static_cast<CellIndex>(col) * static_cast<CellIndex>(n2));
+    const Cell pc = grid.cell(p);
+    const int col = pc.col, row = pc.row;
     const std::int64_t gi = bits.at(col, row);
     for (int d = 0; d < 8; ++d) {
       if (bits.bit(gi + detail::kDirCol[d] * bits.stride() + detail::kDirRow[d])) continue;

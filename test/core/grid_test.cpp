@@ -1,6 +1,12 @@
 // Cell numbering and conversions, against the reference method's own examples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
 #include "scara_planner/grid.hpp"
 
 namespace sp = scara_planner;
@@ -50,6 +56,41 @@ TEST(Grid, IdIndexAndCellRoundTrip) {
     ASSERT_TRUE(g.cellOf(g.centre(c), &back));
     EXPECT_EQ(back.col, c.col);
     EXPECT_EQ(back.row, c.row);
+  }
+}
+
+TEST(Grid, DivisionByTheRowCountIsExactForEveryIndexAndDivisor) {
+  // detail::divideBy against the division: divisors 1 (the division itself), 2, small, powers
+  // of two and their neighbours, the largest; numerators at and around multiples of the
+  // divisor, at the top of the range, and seeded.
+  std::mt19937 engine(20261217);
+  auto rng = [&engine] { return static_cast<std::uint32_t>(engine()); };
+  std::vector<std::uint32_t> divisors = {1u, 2u, 3u, 7u, 40u, 1200u, 2400u, 65535u, 65536u, 65537u,
+                                         0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFFFFFEu, 0xFFFFFFFFu};
+  for (int i = 0; i < 200; ++i) divisors.push_back(std::max<std::uint32_t>(1u, rng() >> (rng() % 32)));
+  for (std::uint32_t d : divisors) {
+    const std::uint64_t inv = sp::detail::divisionInverse(d);
+    std::vector<std::uint32_t> ns = {0u, 1u, d - 1u, d, d + 1u, 0xFFFFFFFFu, 0xFFFFFFFEu};
+    for (std::uint64_t k : {2ull, 3ull, 1000ull, 0xFFFFFFFFull / d})
+      for (std::int64_t e : {-1, 0, 1}) {
+        const std::uint64_t n = k * d + static_cast<std::uint64_t>(e);
+        if (n <= 0xFFFFFFFFull) ns.push_back(static_cast<std::uint32_t>(n));
+      }
+    for (int i = 0; i < 2000; ++i) ns.push_back(rng());
+    for (std::uint32_t n : ns) ASSERT_EQ(sp::detail::divideBy(n, d, inv), n / d) << n << " / " << d;
+  }
+  // And through the grid: every index of a 1 x 10, a 7 x 3 and the reference grid.
+  for (const auto& dims : {std::array<int, 2>{1, 10}, std::array<int, 2>{7, 3}, std::array<int, 2>{40, 40}}) {
+    sp::GridSpec spec;
+    spec.range = {sp::JointRange{0.0, 1.0 * dims[0]}, sp::JointRange{0.0, 1.0 * dims[1]}};
+    spec.step = {1.0, 1.0};
+    sp::GridGeometry g;
+    ASSERT_EQ(sp::GridGeometry::make(spec, &g), sp::Status::kOk);
+    for (sp::CellIndex i = 0; i < g.cellCount(); ++i) {
+      const sp::Cell c = g.cell(i);
+      EXPECT_EQ(c.col, static_cast<int>(i) / dims[1]);
+      EXPECT_EQ(c.row, static_cast<int>(i) % dims[1]);
+    }
   }
 }
 
