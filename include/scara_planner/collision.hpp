@@ -75,17 +75,29 @@ inline Arc pointOnCircleArc(double d, double phi, double radius, double dist_max
   return Arc{phi, arcTan2(std::sqrt(std::max(0.0, s)), d * d + radius * radius - dist_max * dist_max)};
 }
 
-/// Does the open arc meet the closed interval [a, b] (b - a <= 2*pi), modulo 2*pi?
-inline bool arcMeetsInterval(const Arc& arc, double a, double b) {
+/// The copy of angle `centre` (plus a multiple of 2*pi) nearest to the middle of [a, b].
+inline double nearestCopy(double centre, double a, double b) {
+  const double mid = 0.5 * (a + b);
+  return mid + wrapPi(centre - mid);
+}
+
+/// arcMeetsInterval() for an arc whose centre is the one nearestCopy() gave m for: arcs about
+/// one centre (a circle's, CircleGeometry) share that copy.
+inline bool arcMeetsIntervalAt(const Arc& arc, double m, double a, double b) {
   if (arc.empty()) return false;
   if (arc.full()) return true;
-  const double mid = 0.5 * (a + b);
-  const double m = mid + wrapPi(arc.centre - mid);
   for (int k = -1; k <= 1; ++k) {
     const double c = m + k * kTwoPi;
     if (c - arc.half < b && c + arc.half > a) return true;
   }
   return false;
+}
+
+/// Does the open arc meet the closed interval [a, b] (b - a <= 2*pi), modulo 2*pi?
+inline bool arcMeetsInterval(const Arc& arc, double a, double b) {
+  if (arc.empty()) return false;
+  if (arc.full()) return true;
+  return arcMeetsIntervalAt(arc, nearestCopy(arc.centre, a, b), a, b);
 }
 
 /// Is angle x inside the open arc?

@@ -283,10 +283,12 @@ class ColumnRasterizer {
       *out = e.spans;
       return;
     }
-    if ((links_ & kUpperArm) && arcMeetsInterval(g_.upper, a, b)) { *all = true; return; }
+    // The three arcs are centred on phi (but when empty or full, which needs no centre).
+    const double m = nearestCopy(g_.phi, a, b);
+    if ((links_ & kUpperArm) && arcMeetsIntervalAt(g_.upper, m, a, b)) { *all = true; return; }
     if (!(links_ & kForearm)) return;
-    if (arcMeetsInterval(g_.elbow_inside, a, b)) { *all = true; return; }
-    if (!arcMeetsInterval(g_.forearm_reach, a, b)) return;
+    if (arcMeetsIntervalAt(g_.elbow_inside, m, a, b)) { *all = true; return; }
+    if (!arcMeetsIntervalAt(g_.forearm_reach, m, a, b)) return;
     const EdgeSpans& left = edge(col);
     const EdgeSpans& right = edge(col + 1);
     if (left.all || right.all) { *all = true; return; }
