@@ -326,11 +326,12 @@ inline std::uint64_t funnelNext(std::uint64_t lo, std::uint64_t hi, int s) {
 
 /// A 64-bit window of a bit array and the one a bit above it, from the two words holding
 /// both; up() and down() move both 64 bits with one new word.
+/// Left uninitialised until set() (the scans set every window before they read it).
 struct LineWords {
-  const std::uint64_t* w = nullptr;
-  std::int64_t k = 0;  // the lower word
-  int s = 0;           // the window's offset in it
-  std::uint64_t lo = 0, hi = 0;
+  const std::uint64_t* w;
+  std::int64_t k;  // the lower word
+  int s;           // the window's offset in it
+  std::uint64_t lo, hi;
   void set(const std::uint64_t* words, std::int64_t bit) {
     w = words;
     k = bit >> 6;
