@@ -223,13 +223,13 @@ class GuardedBits {
     std::uint64_t block[64];
     std::uint64_t any = 0, every = row_mask;
     if (bands_ == nullptr || bands_[id] != 0) {  // a block the summary does not show free
-      for (int c = 0; c < 64; ++c) {
-        block[c] = c < nc ? by_col_.load(by_col_.at(c0 + c, r0)) & row_mask : 0;
-        if (c < nc) {
-          any |= block[c];
-          every &= block[c];
-        }
+      std::int64_t at = by_col_.at(c0, r0);
+      for (int c = 0; c < nc; ++c, at += by_col_.stride) {
+        block[c] = by_col_.load(at) & row_mask;
+        any |= block[c];
+        every &= block[c];
       }
+      for (int c = nc; c < 64; ++c) block[c] = 0;
     }
     const std::int64_t w = id >> 6;
     const std::uint64_t bit = 1ull << (id & 63);
@@ -246,7 +246,8 @@ class GuardedBits {
       }
     } else {
       transpose64(block);
-      for (int r = 0; r < nr; ++r) storeBits(row_w_, by_row_.at(r0 + r, c0), block[r], nc);
+      std::int64_t at = by_row_.at(r0, c0);
+      for (int r = 0; r < nr; ++r, at += by_row_.stride) storeBits(row_w_, at, block[r], nc);
       dirty_[w] |= bit;
       ones_[w] &= ~bit;
     }

@@ -393,12 +393,10 @@ class ObstacleMap {
   /// somebody reads them (fence()): a column rasterised before that is never written twice.
   void markPending(int first, int last) {
     std::size_t added = 0;
-    for (int col = first; col <= last; ++col) {
-      std::uint64_t& w = pending_.data()[static_cast<std::size_t>(col) >> 6];
-      const std::uint64_t bit = 1ull << (static_cast<unsigned>(col) & 63u);
-      added += (w & bit) ? 0u : 1u;
-      w |= bit;
-    }
+    forColumnWords(first, last, [&](std::size_t w, std::uint64_t m) {
+      added += static_cast<std::size_t>(__builtin_popcountll(m & ~pending_.data()[w]));
+      pending_.data()[w] |= m;
+    });
     pending_count_ += added;
     unfenced_count_ += added;
   }
