@@ -113,7 +113,7 @@ nlohmann::json toJson(const RunReport& r) {
   if (ok && std::isfinite(r.clearance.min.value)) {
     j["min_clearance_at"] = {{"t_s", r.clearance_time_s},
                              {"q_deg", degPoint(r.clearance.min.q)},
-                             {"obstacle", r.clearance.min.circle},
+                             {"obstacle", r.clearance.min.obstacle},
                              {"link", r.clearance.min.link == 0 ? "upper_arm" : "forearm"},
                              {"lower_bound_m", r.clearance.lower_bound}};
   } else {
@@ -174,7 +174,7 @@ std::string toText(const RunReport& r) {
     if (std::isfinite(r.clearance.min.value))
       s << "clearance     min " << fixed(r.clearance.min.value, 6) << " m at t = " << fixed(r.clearance_time_s, 4)
         << " s, (" << fixed(radToDeg(r.clearance.min.q.x()), 2) << ", " << fixed(radToDeg(r.clearance.min.q.y()), 2)
-        << ") deg, obstacle " << r.clearance.min.circle << ", " << (r.clearance.min.link == 0 ? "upper arm" : "forearm")
+        << ") deg, obstacle " << r.clearance.min.obstacle << ", " << (r.clearance.min.link == 0 ? "upper arm" : "forearm")
         << " (required " << r.scenario.clearance << " m)\n";
     else
       s << "clearance     no obstacles\n";

@@ -1,6 +1,6 @@
 // Collision queries the trajectory layer needs on top of an ObstacleMap: certified checks of
 // straight joint motions with an optional extra clearance, and the actual minimum clearance
-// (distance from each link's surface to each circle's surface) along a whole curve, with where
+// (distance from each link's surface to each obstacle) along a whole curve, with where
 // it occurs. Invariant: every "free" answer is certified (never sampled); minimumClearance
 // returns a value within `tolerance` metres above the true minimum and a lower bound below it.
 #pragma once
@@ -13,6 +13,7 @@
 #include "scara_planner/collision.hpp"
 #include "scara_planner/kinematics.hpp"
 #include "scara_planner/obstacle_map.hpp"
+#include "scara_planner/shape.hpp"
 
 namespace scara_planner {
 
@@ -28,23 +29,25 @@ class MapCollisionChecker {
   double clearance() const { return map_->options().clearance; }
 
   /// Certified: does the straight joint motion a -> b keep clearance() + extra metres from
-  /// every circle (extra >= 0)? Conservative: a motion whose margin cannot be proven >= 0
-  /// because it comes within `tol` metres of the inflated circles is reported as not free, so
-  /// a larger tol bounds the work of grazing motions without weakening a "free" answer.
+  /// every obstacle (extra >= 0)? Conservative: a motion whose margin cannot be proven >= 0
+  /// because it comes within `tol` metres of the inflated obstacles is reported as not free,
+  /// so a larger tol bounds the work of grazing motions without weakening a "free" answer.
   bool segmentFree(const JointVector& a, const JointVector& b, double extra = 0.0, double tol = 1e-10) const {
     bool free = true;
     const Robot& r = map_->robot();
     const double c = clearance() + (extra > 0.0 ? extra : 0.0);
-    map_->forEachObstacle([&](ObstacleId, const CircleObstacle& circle) {
-      if (free && !motionFree(r, circle, c, a, b, tol)) free = false;
+    map_->forEachObstacle([&](ObstacleId, const typename Map::ShapeType& shape) {
+      if (free && map_->blocksLinks(shape) && !motionFree(r, shape, c, a, b, tol)) free = false;
     });
     return free;
   }
 
-  /// Visits every circle as f(const CircleObstacle&).
+  /// Visits every obstacle that can touch the links as f(const Map::ShapeType&).
   template <typename F>
-  void forEachCircle(F&& f) const {
-    map_->forEachObstacle([&](ObstacleId, const CircleObstacle& circle) { f(circle); });
+  void forEachObstacle(F&& f) const {
+    map_->forEachObstacle([&](ObstacleId, const typename Map::ShapeType& shape) {
+      if (map_->blocksLinks(shape)) f(shape);
+    });
   }
 
  private:
@@ -56,18 +59,20 @@ MapCollisionChecker<Map> makeCollisionChecker(const Map& map) {
   return MapCollisionChecker<Map>(map);
 }
 
-/// Where a clearance is attained. link: 0 upper arm, 1 forearm; circle: visiting order of
-/// forEachCircle (the obstacle's index for maps filled by assign/setObstacles).
+/// Where a clearance is attained. link: 0 upper arm, 1 forearm; obstacle: visiting order of
+/// forEachObstacle (the obstacle's index for maps filled by assign/setObstacles).
 struct ClearanceWitness {
-  double value = std::numeric_limits<double>::infinity();  ///< metres; +inf without circles
+  double value = std::numeric_limits<double>::infinity();  ///< metres; +inf without obstacles
   JointVector q{0.0, 0.0};
   double s = 0.0;  ///< curve parameter (joint-space arc length, radians)
-  std::uint32_t circle = 0;
+  std::uint32_t obstacle = 0;
   int link = 0;
 };
 
-/// Actual clearance of one configuration: min over circles and links of (centre-to-link
-/// distance - circle radius - link radius), metres; +inf without circles. Negative = overlap.
+/// Actual clearance of one configuration: min over obstacles and links of the distance from
+/// the link's surface to the obstacle's forbidden region (linkMargin with the link radius),
+/// metres; +inf without obstacles. Negative = overlap (for a polygon, a lower bound on the
+/// depth).
 template <typename Checker>
 ClearanceWitness configurationClearance(const Checker& checker, const JointVector& q) {
   const Robot& robot = checker.robot();
@@ -75,12 +80,11 @@ ClearanceWitness configurationClearance(const Checker& checker, const JointVecto
   ClearanceWitness w;
   w.q = q;
   std::uint32_t index = 0;
-  checker.forEachCircle([&](const CircleObstacle& c) {
-    const Point2 centre(c.x, c.y);
-    const double m1 = pointSegmentDistance(centre, Point2::Zero(), pose.elbow) - c.radius - robot.link_radius[0];
-    const double m2 = pointSegmentDistance(centre, pose.elbow, pose.tip) - c.radius - robot.link_radius[1];
-    if (m1 < w.value) { w.value = m1; w.circle = index; w.link = 0; }
-    if (m2 < w.value) { w.value = m2; w.circle = index; w.link = 1; }
+  checker.forEachObstacle([&](const auto& shape) {
+    const double m1 = linkMargin(shape, pose, 0, robot.link_radius[0]);
+    const double m2 = linkMargin(shape, pose, 1, robot.link_radius[1]);
+    if (m1 < w.value) { w.value = m1; w.obstacle = index; w.link = 0; }
+    if (m2 < w.value) { w.value = m2; w.obstacle = index; w.link = 1; }
     ++index;
   });
   return w;
@@ -108,13 +112,13 @@ inline double linkSpeedBound(const Robot& robot) {
 /// Minimum actual clearance along a curve parameterised by joint-space arc length s in
 /// [0, curve.length()] (Curve: double length() const, JointVector position(double s) const,
 /// with |dq/ds| <= 1). Branch and bound with the link-speed bound: exact to options.tolerance.
-/// Without circles the result is +inf. No allocation.
+/// Without obstacles the result is +inf. No allocation.
 template <typename Checker, typename Curve>
 ClearanceResult minimumClearance(const Checker& checker, const Curve& curve,
                                  const ClearanceOptions& options = ClearanceOptions{}) {
   ClearanceResult out;
   bool any = false;
-  checker.forEachCircle([&](const CircleObstacle&) { any = true; });
+  checker.forEachObstacle([&](const auto&) { any = true; });
   if (!any) return out;
   const double k = linkSpeedBound(checker.robot());
   const double length = curve.length();

@@ -1,9 +1,10 @@
-// The C-space: circles in the XY plane mapped, in closed form, to blocked joint-space cells.
+// The C-space: obstacles in the XY plane (circles, polygons and a keep-in fence, see
+// shape.hpp) mapped, in closed form, to blocked joint-space cells.
 // Storage is one bit per cell, column-major, so a joint-1 column is a contiguous bit run; a
 // second copy in the bordered layout that jump point search scans (detail::BorderedBits) is
 // kept in step with it, and so is a summary of which 64 x 64 blocks hold any blocked cell.
-// Each circle remembers the columns it can touch (its footprint); adding, removing or moving
-// one circle re-rasterises only those columns. With deferral on (setDeferred), those columns
+// Each obstacle remembers the columns it can touch (its footprint); adding, removing or moving
+// one obstacle re-rasterises only those columns. With deferral on (setDeferred), those columns
 // are only marked pending, read as blocked, and rasterised when asked for (rasterize()): a
 // planner then builds just the columns a query can need. MaxCells / MaxObstacles > 0 select
 // fixed-size storage (no heap); 0 selects growable storage.
@@ -15,7 +16,9 @@
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"
+#include "scara_planner/detail/shape_column.hpp"
 #include "scara_planner/grid.hpp"
+#include "scara_planner/shape.hpp"
 #include "scara_planner/storage.hpp"
 
 namespace scara_planner {
@@ -25,19 +28,24 @@ constexpr ObstacleId kNoObstacle = 0xFFFFFFFFu;
 
 struct CSpaceOptions {
   CellMode mode = CellMode::kConservative;
-  double clearance = 0.0;     ///< metres every link keeps from every circle, >= 0
+  double clearance = 0.0;     ///< metres every link keeps from every obstacle, >= 0
   /// Metres added to every collision distance while rasterising, so that rounding can never
   /// free a colliding cell; it may block a cell whose closest configuration is this close.
   double tolerance = 1e-10;
+  /// Height (metres) of the links' underside above the base plane: obstacles whose height
+  /// does not exceed it pass under the links and block nothing. -inf: every obstacle counts.
+  double link_underside_z = -std::numeric_limits<double>::infinity();
 };
 
 [[nodiscard]] inline Status validate(const CSpaceOptions& o) {
   if (!isFinite(o.clearance) || o.clearance < 0.0 || o.clearance > kMaxCoordinate) return Status::kInvalidArgument;
   if (!isFinite(o.tolerance) || o.tolerance < 0.0 || o.tolerance > 1e-6) return Status::kInvalidArgument;
+  if (std::isnan(o.link_underside_z) || o.link_underside_z > kMaxCoordinate) return Status::kInvalidArgument;
   return Status::kOk;
 }
 
-template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
+/// MaxVertices: the polygon capacity of each obstacle slot (3..64).
+template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0, std::size_t MaxVertices = kMaxPolygonVertices>
 class ObstacleMap {
   static constexpr std::size_t kWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
   // (cols + 2)(rows + 2) <= 3 MaxCells + 6 for any grid of at most MaxCells cells.
@@ -48,6 +56,8 @@ class ObstacleMap {
   static constexpr std::size_t kColumnWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
 
  public:
+  using ShapeType = BasicShape<MaxVertices>;
+
   /// Sets robot, grid and options and removes every obstacle. Fails with kInvalidRobot,
   /// kInvalidGrid (grid range must equal the robot's joint limits), kInvalidArgument or
   /// kCapacityExceeded.
@@ -96,7 +106,16 @@ class ObstacleMap {
 
   /// Adds a circle; *id (optional) receives its handle. kInvalidObstacle, kCapacityExceeded.
   [[nodiscard]] Status add(const CircleObstacle& c, ObstacleId* id = nullptr) {
+    return add(ShapeType::makeCircle(c), id);
+  }
+  /// Adds any shape (circle, polygon, fence); *id (optional) receives its handle.
+  /// kInvalidObstacle (shapeError() says why), kCapacityExceeded (too many obstacles, or more
+  /// vertices than MaxVertices).
+  template <std::size_t V>
+  [[nodiscard]] Status add(const BasicShape<V>& shape, ObstacleId* id = nullptr) {
     if (!configured_) return Status::kNotConfigured;
+    ShapeType c;
+    if (!c.assign(shape)) return Status::kCapacityExceeded;
     const Status s = validate(c);
     if (s != Status::kOk) return s;
     if (active_count_ >= kMaxObstacles) return Status::kCapacityExceeded;
@@ -145,10 +164,15 @@ class ObstacleMap {
     return Status::kOk;
   }
 
-  /// Moves a circle; the id stays valid. Touches only the old and the new footprint.
-  [[nodiscard]] Status move(ObstacleId id, const CircleObstacle& c) {
+  /// Moves (replaces) an obstacle; the id stays valid. Touches only the old and the new
+  /// footprint.
+  [[nodiscard]] Status move(ObstacleId id, const CircleObstacle& c) { return move(id, ShapeType::makeCircle(c)); }
+  template <std::size_t V>
+  [[nodiscard]] Status move(ObstacleId id, const BasicShape<V>& shape) {
     if (!configured_) return Status::kNotConfigured;
     if (id >= slots_.size() || !slots_[id].active) return Status::kInvalidArgument;
+    ShapeType c;
+    if (!c.assign(shape)) return Status::kCapacityExceeded;
     const Status s = validate(c);
     if (s != Status::kOk) return s;
     const Status r = remove(id);
@@ -159,9 +183,10 @@ class ObstacleMap {
     return Status::kOk;
   }
 
-  /// Replaces all circles. On failure (a bad circle or capacity) the map is left empty and the
-  /// index of the first offending circle is stored in *bad_index when given.
-  [[nodiscard]] Status assign(const CircleObstacle* circles, std::size_t n, std::size_t* bad_index = nullptr) {
+  /// Replaces all obstacles. On failure (a bad obstacle or capacity) the map is left empty and
+  /// the index of the first offending one is stored in *bad_index when given.
+  template <typename T>
+  [[nodiscard]] Status assign(const T* circles, std::size_t n, std::size_t* bad_index = nullptr) {
     if (!configured_) return Status::kNotConfigured;
     clear();
     for (std::size_t i = 0; i < n; ++i) {
@@ -184,12 +209,15 @@ class ObstacleMap {
   }
 
   std::size_t obstacleCount() const { return active_count_; }
-  /// Visits every active circle as f(ObstacleId, const CircleObstacle&).
+  /// Visits every active obstacle as f(ObstacleId, const ShapeType&), in ascending id order
+  /// (for a map filled by assign(), the input order).
   template <typename F>
   void forEachObstacle(F&& f) const {
     for (std::size_t i = 0; i < slots_.size(); ++i)
-      if (slots_[i].active) f(static_cast<ObstacleId>(i), slots_[i].circle);
+      if (slots_[i].active) f(static_cast<ObstacleId>(i), slots_[i].shape);
   }
+  /// Does the obstacle block the links at all (its height above the links' underside)?
+  bool blocksLinks(const ShapeType& s) const { return !(s.height <= options_.link_underside_z); }
 
   bool blocked(CellIndex i) const {
     fence();
@@ -293,16 +321,16 @@ class ObstacleMap {
     if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);
   }
 
-  /// Exact: does configuration q collide with any circle (using the options' clearance)?
+  /// Exact: does configuration q collide with any obstacle (using the options' clearance)?
   bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
 
-  /// Smallest margin over all circles (metres, +inf without circles).
+  /// Smallest margin over all obstacles (metres, +inf without any).
   double minimumMargin(const JointVector& q) const {
     double m = std::numeric_limits<double>::infinity();
     if (active_count_ == 0) return m;
     const ArmPose pose = forwardKinematics(robot_, q);
     for (const Slot& s : slots_)
-      if (s.active) m = std::min(m, configurationMargin(robot_, pose, s.circle, options_.clearance));
+      if (s.active && s.n_ranges > 0) m = std::min(m, configurationMargin(robot_, pose, s.shape, options_.clearance));
     return m;
   }
 
@@ -310,20 +338,24 @@ class ObstacleMap {
   bool motionFree(const JointVector& a, const JointVector& b) const {
     const double lo = std::min(a.x(), b.x()), hi = std::max(a.x(), b.x());
     for (const Slot& s : slots_) {
-      if (!s.active) continue;
-      if (hi - lo < kTwoPi && !detail::arcMeetsInterval(s.geometry.footprint, lo, hi)) continue;
-      if (!scara_planner::motionFree(robot_, s.circle, options_.clearance, a, b)) return false;
+      if (!s.active || s.n_ranges == 0) continue;
+      if (hi - lo < kTwoPi && !s.shape.keepIn() && !detail::arcMeetsInterval(s.geometry.footprint, lo, hi)) continue;
+      if (!scara_planner::motionFree(robot_, s.shape, options_.clearance, a, b)) return false;
     }
     return true;
   }
 
-  /// Blocked rows of one column for one circle and a subset of links, as disjoint inclusive row
-  /// runs in ascending order passed to f(first_row, last_row) (runs may be adjacent). For
+  /// Blocked rows of one column for one obstacle and a subset of links, as disjoint inclusive
+  /// row runs in ascending order passed to f(first_row, last_row) (runs may be adjacent). For
   /// attribution (pictures); does not touch the map.
   template <typename F>
   void columnRuns(const CircleObstacle& c, int col, unsigned links, F&& f) const {
-    const detail::CircleGeometry g = detail::makeCircleGeometry(robot_, c, options_.clearance, options_.tolerance);
-    runsOf(g, col, col, links, [&](int, int first, int last) { f(first, last); });
+    columnRuns(ShapeType::makeCircle(c), col, links, static_cast<F&&>(f));
+  }
+  template <typename F>
+  void columnRuns(const ShapeType& shape, int col, unsigned links, F&& f) const {
+    if (!blocksLinks(shape)) return;
+    shapeRuns(shape, nullptr, col, col, links, [&](int, int first, int last) { f(first, last); });
   }
 
  private:
@@ -332,8 +364,8 @@ class ObstacleMap {
     int last;
   };
   struct Slot {
-    CircleObstacle circle;
-    detail::CircleGeometry geometry;
+    ShapeType shape;
+    detail::CircleGeometry geometry;  ///< a circle's, or a polygon's enclosing circle's
     ColumnRange ranges[3];
     int n_ranges = 0;
     bool active = false;
@@ -375,10 +407,10 @@ class ObstacleMap {
     empty_ = true;
   }
 
-  void place(std::size_t slot, const CircleObstacle& c) {
+  void place(std::size_t slot, const ShapeType& c) {
     Slot& sl = slots_[slot];
-    sl.circle = c;
-    sl.geometry = detail::makeCircleGeometry(robot_, c, options_.clearance, options_.tolerance);
+    sl.shape = c;
+    sl.geometry = detail::makeCircleGeometry(robot_, boundingCircle(c), options_.clearance, options_.tolerance);
     sl.active = true;
     computeFootprint(&sl);
     ++active_count_;
@@ -434,10 +466,11 @@ class ObstacleMap {
 
   void computeFootprint(Slot* s) const {
     s->n_ranges = 0;
+    if (!blocksLinks(s->shape)) return;
     const detail::Arc& fp = s->geometry.footprint;
     const int n1 = grid_.cols();
-    if (fp.empty()) return;
-    if (fp.full() || 2.0 * fp.half + 2.0 * grid_.step(0) >= kTwoPi) {
+    if (!s->shape.keepIn() && fp.empty()) return;
+    if (s->shape.keepIn() || fp.full() || 2.0 * fp.half + 2.0 * grid_.step(0) >= kTwoPi) {
       s->ranges[s->n_ranges++] = ColumnRange{0, n1 - 1};
       return;
     }
@@ -456,9 +489,39 @@ class ObstacleMap {
     }
   }
 
-  /// Calls f(first_row, last_row) for every blocked run of rows in columns [first, last].
+  /// Calls f(col, first_row, last_row) for every blocked run of rows of one obstacle in
+  /// columns [first, last]; g: the circle's geometry when known (else computed here).
   template <typename F>
-  void runsOf(const detail::CircleGeometry& g, int first_col, int last_col, unsigned links, F&& f) const {
+  void shapeRuns(const ShapeType& shape, const detail::CircleGeometry* g, int first_col, int last_col,
+                 unsigned links, F&& f) const {
+    if (shape.kind == ShapeKind::kCircle) {
+      if (g) {
+        detail::ColumnRasterizer raster(robot_, *g, grid_, options_.mode, links);
+        runsOf<detail::SpanList>(raster, first_col, last_col, f);
+      } else {
+        const detail::CircleGeometry cg =
+            detail::makeCircleGeometry(robot_, shape.circle, options_.clearance, options_.tolerance);
+        detail::ColumnRasterizer raster(robot_, cg, grid_, options_.mode, links);
+        runsOf<detail::SpanList>(raster, first_col, last_col, f);
+      }
+      return;
+    }
+    polygonRuns(shape, first_col, last_col, links, f);
+  }
+
+  /// A polygon's runs, apart so that its geometry's stack lives only while it runs.
+  template <typename F>
+  void polygonRuns(const ShapeType& shape, int first_col, int last_col, unsigned links, F& f) const {
+    detail::PolygonGeometry<MaxVertices> pg;
+    detail::makePolygonGeometry(robot_, shape, options_.clearance, options_.tolerance, &pg);
+    detail::PolygonRasterizer<MaxVertices> raster(pg, grid_, options_.mode, links);
+    runsOf<typename detail::PolygonRasterizer<MaxVertices>::Spans>(raster, first_col, last_col, f);
+  }
+
+  /// Calls f(col, first_row, last_row) for every blocked run of rows in columns [first, last],
+  /// from a rasteriser's spans (Raster::spans(col, bool* all, Spans*)).
+  template <typename Spans, typename Raster, typename F>
+  void runsOf(Raster& raster, int first_col, int last_col, F&& f) const {
     const int n2 = grid_.rows();
     const double lo = grid_.lower(1), step = grid_.step(1), inv_step = 1.0 / step;
     // (x - lo) / step by the reciprocal, which is within a few ulps of the quotient; where
@@ -468,8 +531,7 @@ class ObstacleMap {
       const double t = (x - lo) * inv_step;
       return std::fabs(2.0 * t - detail::roundNearest(2.0 * t)) < 1e-6 ? (x - lo) / step : t;
     };
-    detail::ColumnRasterizer raster(robot_, g, grid_, options_.mode, links);
-    detail::SpanList spans;
+    Spans spans;
     for (int col = first_col; col <= last_col; ++col) {
       bool all = false;
       raster.spans(col, &all, &spans);
@@ -503,7 +565,7 @@ class ObstacleMap {
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
-    runsOf(s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
+    shapeRuns(s.shape, &s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {
       const std::size_t base = static_cast<std::size_t>(col) * n2;
       detail::setBitRange(bits_.data(), base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
       const std::int64_t at = b.at(col, first);

@@ -69,10 +69,13 @@ inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, i
 
 }  // namespace detail
 
-template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
+/// MaxCells / MaxObstacles > 0: fixed-size storage (no heap); MaxVertices: the polygon
+/// capacity of each obstacle (3..64).
+template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0, std::size_t MaxVertices = kMaxPolygonVertices>
 class Planner {
  public:
-  using Map = ObstacleMap<MaxCells, MaxObstacles>;
+  using Map = ObstacleMap<MaxCells, MaxObstacles, MaxVertices>;
+  using ShapeType = typename Map::ShapeType;
   using Result = PathResult<MaxCells>;
 
   /// Validates and applies the configuration; removes all obstacles. kInvalidRobot,
@@ -152,11 +155,17 @@ class Planner {
   const Map& obstacleMapAsIs() const { return map_; }
   Map& obstacleMapAsIs() { return map_; }
 
-  /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping).
-  /// See ObstacleMap::assign.
+  /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping):
+  /// circles, or shapes (BasicShape of any capacity: circles, polygons, boxes, a keep-in
+  /// fence). See ObstacleMap::assign.
   [[nodiscard]] Status setObstacles(const CircleObstacle* circles, std::size_t n, std::size_t* bad_index = nullptr) {
     if (!configured_) return Status::kNotConfigured;
     return map_.assign(circles, n, bad_index);
+  }
+  template <std::size_t V>
+  [[nodiscard]] Status setObstacles(const BasicShape<V>* shapes, std::size_t n, std::size_t* bad_index = nullptr) {
+    if (!configured_) return Status::kNotConfigured;
+    return map_.assign(shapes, n, bad_index);
   }
 
   /// Plans from `start` to `goal` (radians, any configurations inside the limits). The path

@@ -6,6 +6,8 @@
 #include "scara_planner/storage.hpp"
 #include "scara_planner/kinematics.hpp"
 #include "scara_planner/collision.hpp"
+#include "scara_planner/polygon.hpp"
+#include "scara_planner/shape.hpp"
 #include "scara_planner/grid.hpp"
 #include "scara_planner/obstacle_map.hpp"
 #include "scara_planner/astar.hpp"

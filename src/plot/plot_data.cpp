@@ -310,7 +310,7 @@ PlotData plotDataFrom(const RunReport& r) {
   if (std::isfinite(r.clearance.min.value) && d.timeline_is_trajectory) {
     d.has_report_clearance = true;
     d.report_min_clearance = r.clearance.min.value;
-    d.report_clearance_obstacle = static_cast<int>(r.clearance.min.circle);
+    d.report_clearance_obstacle = static_cast<int>(r.clearance.min.obstacle);
     d.report_clearance_link = r.clearance.min.link == 0 ? kUpperArm : kForearm;
     d.report_clearance_t = r.clearance_time_s;
     d.report_clearance_q = r.clearance.min.q;

@@ -48,7 +48,9 @@ inline std::vector<ref::RefCircle> toRef(const std::vector<sp::CircleObstacle>& 
 template <typename Map>
 std::vector<sp::CircleObstacle> circlesOf(const Map& map) {
   std::vector<sp::CircleObstacle> out;
-  map.forEachObstacle([&](sp::ObstacleId, const sp::CircleObstacle& c) { out.push_back(c); });
+  map.forEachObstacle([&](sp::ObstacleId, const typename Map::ShapeType& s) {
+    if (s.kind == sp::ShapeKind::kCircle) out.push_back(s.circle);
+  });
   return out;
 }
 

@@ -45,8 +45,9 @@ struct Span {
 };
 
 /// Fixed-capacity list of spans; overflowing merges into the hull (still conservative).
-struct SpanList {
-  static constexpr int kCapacity = 24;
+template <int Capacity>
+struct BasicSpanList {
+  static constexpr int kCapacity = Capacity;
   Span v[kCapacity];
   int n = 0;
   void add(double lo, double hi) {
@@ -83,6 +84,8 @@ struct SpanList {
     return false;
   }
 };
+/// A circle's column has a span or two (24 at most).
+using SpanList = BasicSpanList<24>;
 
 /// Everything about one circle that does not depend on the column; computed once per circle.
 struct CircleGeometry {

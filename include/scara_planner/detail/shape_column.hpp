@@ -1,0 +1,545 @@
+// Exact C-space of one polygon or fence, one joint-1 column at a time (see doc/cspace.md,
+// "Polygons and the fence").
+//
+// Every set below is found the same way: list every angle at which the answer can change
+// (an "event": a link end on the inflated boundary, a link tangent to a vertex disc, a link
+// through a vertex or an offset-edge end), sort them, and decide each open arc between two
+// consecutive events with one exact test at its middle (polygon.hpp). Between events the
+// distance from the link to the region cannot cross the inflation, so the answer is exact.
+//
+// Upper arm: the colliding q1 set (open arcs) blocks whole columns, as does the set of q1
+// whose elbow is within the forearm's inflation of the region. Forearm, conservative mode:
+// the projection over a column [a, b] of the colliding set is constant between (i) the ends of
+// the fixed-q1 sets at q1 = a and q1 = b and (ii) the q2 of the configurations where the
+// boundary of the colliding set is stationary under a rotation of the whole arm about the base
+// (its only interior extremes): the tip at the foot of the base's perpendicular on an offset
+// edge, the tip on a vertex disc on the line through the base and the vertex, the forearm's
+// line perpendicular to that line at the vertex's distance +- the inflation. Each gap left by
+// (i) is cut at the values of (ii) whose q1 lies in the column, and every piece is decided by
+// one exact test: does the rigid arm at that q2 collide anywhere in [a, b] (again by events,
+// this time in the rotation angle).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "scara_planner/detail/cspace_column.hpp"
+#include "scara_planner/grid.hpp"
+#include "scara_planner/polygon.hpp"
+#include "scara_planner/shape.hpp"
+
+namespace scara_planner {
+namespace detail {
+
+/// Open arcs of angles (absolute, lo < hi, hi - lo < 2 pi) or every angle.
+struct AngleSet {
+  static constexpr int kCapacity = 64;
+  double lo[kCapacity];
+  double hi[kCapacity];
+  int n = 0;
+  bool all = false;
+  void add(double a, double b) {
+    if (n > 0 && a <= hi[n - 1]) {  // contiguous with the last one
+      hi[n - 1] = std::max(hi[n - 1], b);
+      return;
+    }
+    if (n < kCapacity) {
+      lo[n] = a;
+      hi[n] = b;
+      ++n;
+      return;
+    }
+    hi[n - 1] = std::max(hi[n - 1], b);  // overflow: the hull, still conservative
+  }
+  /// Does some arc meet the closed interval [a, b] (b - a < 2 pi), modulo 2 pi?
+  bool meets(double a, double b) const {
+    if (all) return true;
+    for (int i = 0; i < n; ++i) {
+      const double shift = kTwoPi * std::floor((b - lo[i]) / kTwoPi);  // lo + shift <= b
+      for (double s = shift; lo[i] + s > a - (hi[i] - lo[i]) - kTwoPi; s -= kTwoPi)
+        if (lo[i] + s < b && hi[i] + s > a) return true;
+    }
+    return false;
+  }
+  bool contains(double x) const { return meets(x, x); }
+};
+
+/// A growing list of event angles.
+template <int Capacity>
+struct BasicEvents {
+  static constexpr int kCapacity = Capacity;
+  double v[kCapacity];
+  int n = 0;
+  void add(double a) {
+    if (n < kCapacity && isFinite(a)) v[n++] = a;
+  }
+};
+using Events = BasicEvents<16 * static_cast<int>(kMaxPolygonVertices) + 8>;
+using FewEvents = BasicEvents<16>;
+
+/// Angles about c of the points of the closed segment [p, q] at distance r from c.
+template <typename Ev>
+void circleSegmentAngles(const Point2& c, double r, const Point2& p, const Point2& q, Ev* ev,
+                                double offset = 0.0) {
+  const Point2 d = q - p, f = p - c;
+  const double A = d.squaredNorm();
+  if (!(A > 0.0)) return;
+  const double B = f.dot(d), C = f.squaredNorm() - r * r;
+  const double disc = B * B - A * C;
+  if (disc < 0.0) return;
+  const double sq = std::sqrt(disc);
+  const double ts[2] = {(-B - sq) / A, (-B + sq) / A};
+  for (double t : ts) {
+    if (t < -1e-12 || t > 1.0 + 1e-12) continue;
+    const Point2 x = f + t * d;
+    ev->add(std::atan2(x.y(), x.x()) - offset);
+  }
+}
+
+/// Angles about c of the points at distance r from c and rho from v.
+template <typename Ev>
+void circleCircleAngles(const Point2& c, double r, const Point2& v, double rho, Ev* ev,
+                               double offset = 0.0) {
+  const Point2 w = v - c;
+  const double d = w.norm();
+  if (!(d > 0.0) || !(rho > 0.0)) return;
+  const double x = (r * r - rho * rho + d * d) / (2.0 * d * r);  // cosine of the angle at c
+  if (!(x >= -1.0 && x <= 1.0)) return;
+  const double base = std::atan2(w.y(), w.x()), h = std::acos(x);
+  ev->add(base - h - offset);
+  ev->add(base + h - offset);
+}
+
+/// Directions from c of the tangents to the disc (v, rho), and of v itself.
+inline void tangentAngles(const Point2& c, const Point2& v, double rho, Events* ev) {
+  const Point2 w = v - c;
+  const double d = w.norm();
+  if (!(d > 0.0)) return;
+  const double base = std::atan2(w.y(), w.x());
+  ev->add(base);
+  if (rho > 0.0 && rho < d) {
+    const double h = std::asin(rho / d);
+    ev->add(base - h);
+    ev->add(base + h);
+  }
+}
+
+/// Decides the open arcs between sorted events with hit(angle) at their middles.
+template <typename Hit>
+void arcsFromEvents(Events* ev, Hit&& hit, AngleSet* out) {
+  out->n = 0;
+  out->all = false;
+  if (ev->n == 0) {
+    out->all = hit(0.0);
+    return;
+  }
+  for (int i = 0; i < ev->n; ++i) ev->v[i] = wrapTwoPi(ev->v[i]);
+  std::sort(ev->v, ev->v + ev->n);
+  const int m = static_cast<int>(std::unique(ev->v, ev->v + ev->n) - ev->v);
+  int hits = 0;
+  for (int i = 0; i < m; ++i) {
+    const double lo = ev->v[i], hi = i + 1 < m ? ev->v[i + 1] : ev->v[0] + kTwoPi;
+    if (!(hi > lo)) continue;
+    if (hit(0.5 * (lo + hi))) {
+      out->add(lo, hi);
+      ++hits;
+    }
+  }
+  if (hits == m) {
+    out->all = true;
+    out->n = 0;
+  }
+}
+
+/// Up to two arm configurations putting the tip at p: q1[k], q2[k]; returns how many.
+inline int tipInverse(double l1, double l2, const Point2& p, double* q1, double* q2) {
+  const double r2 = p.squaredNorm();
+  double c = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  if (c > 1.0 + 1e-12 || c < -1.0 - 1e-12) return 0;
+  c = std::min(1.0, std::max(-1.0, c));
+  const double a = std::acos(c), phi = std::atan2(p.y(), p.x());
+  for (int k = 0; k < 2; ++k) {
+    const double s = k == 0 ? a : -a;
+    q2[k] = s;
+    q1[k] = phi - std::atan2(l2 * std::sin(s), l1 + l2 * std::cos(s));
+  }
+  return 2;
+}
+
+/// Directions from e in which the segment [e, e + length u] properly crosses the segment
+/// [p, q] (meets it at an interior point of both, not along it): the open arc between the
+/// directions to the ends of the part of [p, q] strictly within `length` of e.
+inline Arc crossingArc(const Point2& e, double length, const Point2& p, const Point2& q) {
+  const Point2 d = q - p, f = p - e;
+  const double A = d.squaredNorm();
+  if (!(A > 0.0) || polygon::cross(f, d) == 0.0) return Arc::none();  // e on the line: no proper crossing
+  const double B = f.dot(d), C = f.squaredNorm() - length * length;
+  const double disc = B * B - A * C;
+  if (!(disc > 0.0)) return Arc::none();
+  const double sq = std::sqrt(disc);
+  const double t0 = std::max(0.0, (-B - sq) / A), t1 = std::min(1.0, (-B + sq) / A);
+  if (!(t1 > t0)) return Arc::none();
+  const Point2 y0 = f + t0 * d, y1 = f + t1 * d;
+  const double a0 = std::atan2(y0.y(), y0.x());
+  const double w = wrapPi(std::atan2(y1.y(), y1.x()) - a0);
+  return Arc{a0 + 0.5 * w, 0.5 * std::fabs(w)};
+}
+
+/// Do the segments [p0, p1] and [q0, q1] cross at a point interior to both, transversally?
+inline bool properlyCross(const Point2& p0, const Point2& p1, const Point2& q0, const Point2& q1) {
+  const Point2 r = p1 - p0, s = q1 - q0;
+  const double den = polygon::cross(r, s);
+  if (den == 0.0) return false;
+  const Point2 w = q0 - p0;
+  const double t = polygon::cross(w, s) / den, u = polygon::cross(w, r) / den;
+  return t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0;
+}
+
+/// Everything about one polygon or fence that does not depend on the column, for the links'
+/// inflations of one robot and clearance. A link whose reference end (the base for the upper
+/// arm, the elbow for the forearm) is clear of the inflated region collides exactly when it
+/// meets a vertex's disc of radius delta or properly crosses one of the edges moved out or in
+/// by delta (for delta = 0, the edge itself): entering the region means entering some edge's
+/// band, through one of its long sides or one of its end discs. So each fixed-q1 set is a
+/// union of closed-form arcs.
+template <std::size_t V>
+struct PolygonGeometry {
+  static constexpr int kMaxSides = 2 * static_cast<int>(V);
+  static constexpr int kMaxCandidates = 16 * static_cast<int>(V);
+  struct Side {
+    Point2 a, b;
+  };
+  const Point2* v = nullptr;
+  int n = 0;
+  bool keep_in = false;
+  double l1 = 0.0, l2 = 0.0;
+  double delta[2] = {0.0, 0.0};  ///< inflation of each link (radius + clearance + tolerance)
+  Side side[2][kMaxSides];       ///< each edge moved out and in by the link's inflation
+  int n_side[2] = {0, 0};
+  bool base_hits = false;  ///< the base itself is within the upper arm's inflation of the region
+  AngleSet upper;  ///< q1 where the upper arm collides
+  AngleSet elbow;  ///< q1 where the elbow is within the forearm's inflation of the region
+  int n_candidates = 0;
+  double cand_q1[kMaxCandidates];  ///< stationary configurations (see the file comment)
+  double cand_q2[kMaxCandidates];
+
+  /// Exact test of the forearm with the elbow at e, direction phi.
+  bool forearmHits(const Point2& e, double phi) const {
+    const Point2 t = e + l2 * Point2(std::cos(phi), std::sin(phi));
+    return polygon::segmentCollides(v, static_cast<std::size_t>(n), keep_in, e, t, delta[1]);
+  }
+  bool elbowHits(double q1) const {
+    const Point2 e = l1 * Point2(std::cos(q1), std::sin(q1));
+    return polygon::pointCollides(v, static_cast<std::size_t>(n), keep_in, e, delta[1]);
+  }
+
+  /// Calls f(Arc) for each closed-form arc of directions in which link k, of length `length`
+  /// and pivoting at `pivot` (clear of the region), collides.
+  template <typename F>
+  void linkArcs(const Point2& pivot, double length, int k, F&& f) const {
+    for (int i = 0; i < n; ++i) {
+      const Point2 w = v[i] - pivot;
+      const Arc arc = sweptSegmentArc(w.norm(), std::atan2(w.y(), w.x()), length, delta[k]);
+      if (!arc.empty()) f(arc);
+    }
+    for (int i = 0; i < n_side[k]; ++i) {
+      const Arc arc = crossingArc(pivot, length, side[k][i].a, side[k][i].b);
+      if (!arc.empty()) f(arc);
+    }
+  }
+
+  /// Does the arm held at q2, turned about the base through q1 in [a, b], collide anywhere?
+  /// Vertex discs by the exact distance from the vertex's orbit arc to the forearm; offset
+  /// edges by their crossings, decided between the rotation angles at which an end of one
+  /// segment passes over the other.
+  bool rigidHits(double q2, double a, double b) const {
+    const Point2 e0(l1, 0.0);
+    const Point2 t0 = e0 + l2 * Point2(std::cos(q2), std::sin(q2));
+    for (int i = 0; i < n; ++i) {
+      if (!(delta[1] > 0.0)) break;
+      const double d = v[i].norm(), ang = std::atan2(v[i].y(), v[i].x());
+      if (arcSegmentDistance(d, ang - b, b - a, e0, t0) < delta[1]) return true;
+    }
+    const double rt = t0.norm(), at = std::atan2(t0.y(), t0.x());
+    for (int i = 0; i < n_side[1]; ++i) {
+      const Point2 p = side[1][i].a, q = side[1][i].b;
+      FewEvents ev;
+      auto orbit = [&](const Point2& w) {  // w's orbit meeting the forearm (arm frame)
+        FewEvents local;
+        circleSegmentAngles(Point2::Zero(), w.norm(), e0, t0, &local);
+        const double aw = std::atan2(w.y(), w.x());
+        for (int j = 0; j < local.n; ++j) ev.add(aw - local.v[j]);
+      };
+      orbit(p);
+      orbit(q);
+      circleSegmentAngles(Point2::Zero(), rt, p, q, &ev, at);   // the tip passing over [p, q]
+      circleSegmentAngles(Point2::Zero(), l1, p, q, &ev, 0.0);  // the elbow likewise
+      double cut[FewEvents::kCapacity + 2];
+      int m = 0;
+      cut[m++] = a;
+      for (int j = 0; j < ev.n; ++j) {
+        const double x = a + wrapTwoPi(ev.v[j] - a);
+        if (x > a && x < b) cut[m++] = x;
+      }
+      cut[m++] = b;
+      std::sort(cut + 1, cut + m - 1);
+      for (int j = 0; j + 1 < m; ++j) {
+        const double t = (j + 1 < m && cut[j + 1] > cut[j]) ? 0.5 * (cut[j] + cut[j + 1]) : cut[j];
+        const double c = std::cos(t), s = std::sin(t);
+        const Point2 e(c * e0.x() - s * e0.y(), s * e0.x() + c * e0.y());
+        const Point2 tip(c * t0.x() - s * t0.y(), s * t0.x() + c * t0.y());
+        if (properlyCross(e, tip, p, q)) return true;
+      }
+    }
+    return false;
+  }
+};
+
+/// Builds the geometry of polygon s for robot, clearance and rounding tolerance; with
+/// forearm_columns false only what motion checks need (the upper arm's set).
+template <std::size_t V>
+void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clearance, double tolerance,
+                         PolygonGeometry<V>* g, bool forearm_columns = true) {
+  g->v = s.vertices.data();
+  g->n = static_cast<int>(s.vertex_count);
+  g->keep_in = s.keepIn();
+  g->l1 = robot.link_length[0];
+  g->l2 = robot.link_length[1];
+  const double orient = polygon::doubleArea(s.vertices.data(), s.vertex_count) > 0.0 ? 1.0 : -1.0;
+  for (int k = 0; k < 2; ++k) {
+    g->delta[k] = robot.link_radius[k] + clearance + tolerance;
+    g->n_side[k] = 0;
+    for (int i = 0; i < g->n; ++i) {
+      const Point2& a = g->v[i];
+      const Point2& b = g->v[(i + 1) % g->n];
+      const Point2 d = (b - a).normalized();
+      const Point2 out = orient * Point2(d.y(), -d.x());  // outward normal
+      if (g->delta[k] > 0.0) {
+        g->side[k][g->n_side[k]++] = {a + g->delta[k] * out, b + g->delta[k] * out};
+        g->side[k][g->n_side[k]++] = {a - g->delta[k] * out, b - g->delta[k] * out};
+      } else {
+        g->side[k][g->n_side[k]++] = {a, b};
+      }
+    }
+  }
+  // Upper arm: the base decides everything, or the union of the closed-form arcs.
+  g->base_hits = polygon::pointCollides(g->v, s.vertex_count, g->keep_in, Point2::Zero(), g->delta[0]);
+  {
+    Events ev;
+    g->upper.n = 0;
+    g->upper.all = g->base_hits;
+    if (!g->base_hits) {
+      g->linkArcs(Point2::Zero(), g->l1, 0, [&](const Arc& arc) {
+        if (arc.full()) {
+          g->upper.all = true;
+          return;
+        }
+        ev.add(arc.centre - arc.half);
+        ev.add(arc.centre + arc.half);
+      });
+      if (!g->upper.all) {
+        // The union of the arcs, as the arcs between their sorted ends that some arc covers.
+        Events ends = ev;
+        arcsFromEvents(&ends, [&](double x) {
+          bool in = false;
+          g->linkArcs(Point2::Zero(), g->l1, 0, [&](const Arc& arc) { in = in || arcContains(arc, x); });
+          return in;
+        }, &g->upper);
+      }
+    }
+  }
+  if (!forearm_columns) return;
+  // Elbow: within the forearm's inflation of the region (events on the elbow's circle).
+  {
+    Events ev;
+    for (int i = 0; i < g->n_side[1]; ++i) circleSegmentAngles(Point2::Zero(), g->l1, g->side[1][i].a, g->side[1][i].b, &ev);
+    for (int i = 0; i < g->n; ++i) {
+      circleCircleAngles(Point2::Zero(), g->l1, g->v[i], g->delta[1], &ev);
+      circleSegmentAngles(Point2::Zero(), g->l1, g->v[i], g->v[(i + 1) % g->n], &ev);
+    }
+    arcsFromEvents(&ev, [&](double q1) { return g->elbowHits(q1); }, &g->elbow);
+  }
+  // Stationary configurations of the forearm's colliding set under a rotation about the base.
+  g->n_candidates = 0;
+  auto add = [&](double q1, double q2) {
+    if (g->n_candidates < PolygonGeometry<V>::kMaxCandidates && isFinite(q1) && isFinite(q2)) {
+      g->cand_q1[g->n_candidates] = q1;
+      g->cand_q2[g->n_candidates] = q2;
+      ++g->n_candidates;
+    }
+  };
+  auto addTip = [&](const Point2& p) {
+    double q1[2], q2[2];
+    const int c = tipInverse(g->l1, g->l2, p, q1, q2);
+    for (int k = 0; k < c; ++k) add(q1[k], q2[k]);
+  };
+  const double d1 = g->delta[1];
+  for (int i = 0; i < g->n_side[1]; ++i) {  // the tip at the foot of the base's perpendicular
+    const Point2 a = g->side[1][i].a, b = g->side[1][i].b, ab = b - a;
+    const double t = -a.dot(ab) / ab.squaredNorm();
+    if (t >= 0.0 && t <= 1.0) addTip(a + t * ab);
+    addTip(a);  // and at the offset edge's ends (where the tip's contact changes feature)
+    addTip(b);
+  }
+  for (int i = 0; i < g->n; ++i) {
+    const Point2 w = g->v[i];
+    const double r = w.norm();
+    if (!(r > 0.0)) continue;
+    const Point2 u = w / r, perp(-u.y(), u.x());
+    addTip(w + d1 * u);  // the tip on the vertex disc, on the base-vertex line
+    addTip(w - d1 * u);
+    addTip(w);
+    for (int sgn = -1; sgn <= 1; sgn += 2) {  // forearm line perpendicular to that line
+      const double rho = r + sgn * d1;
+      if (std::fabs(rho) > g->l1) continue;
+      const double h = std::sqrt(std::max(0.0, g->l1 * g->l1 - rho * rho));
+      const Point2 foot = rho * u;
+      for (int side = -1; side <= 1; side += 2) {
+        const Point2 e = foot + (side * h) * perp;
+        const double q1 = std::atan2(e.y(), e.x());
+        const Point2 to = foot - e;
+        const double len = to.norm();
+        if (len > g->l2) continue;
+        if (len > 0.0) {
+          add(q1, std::atan2(to.y(), to.x()) - q1);
+        } else {
+          add(q1, std::atan2(perp.y(), perp.x()) - q1);
+          add(q1, std::atan2(-perp.y(), -perp.x()) - q1);
+        }
+      }
+    }
+  }
+}
+
+/// Blocked q2 set of one polygon, column by column (ascending visits reuse the edge sets).
+template <std::size_t V>
+class PolygonRasterizer {
+ public:
+  using Spans = BasicSpanList<8 * static_cast<int>(V) + 8>;
+
+  PolygonRasterizer(const PolygonGeometry<V>& g, const GridGeometry& grid, CellMode mode, unsigned links)
+      : g_(g), grid_(grid), mode_(mode), links_(links) {}
+
+  /// *all = every row blocked; else the open q2 spans of blocked configurations.
+  void spans(int col, bool* all, Spans* out) {
+    *all = false;
+    out->n = 0;
+    const double a = grid_.edge(0, col), b = grid_.edge(0, col + 1);
+    if (mode_ == CellMode::kCenter) {
+      const double qc = 0.5 * (a + b);
+      if ((links_ & kUpperArm) && g_.upper.contains(qc)) { *all = true; return; }
+      if (!(links_ & kForearm)) return;
+      if (g_.elbow.contains(qc)) { *all = true; return; }
+      EdgeSet s;
+      edgeSet(qc, &s);
+      if (s.all) { *all = true; return; }
+      addSpans(s, qc, out);
+      return;
+    }
+    if ((links_ & kUpperArm) && g_.upper.meets(a, b)) { *all = true; return; }
+    if (!(links_ & kForearm)) return;
+    if (g_.elbow.meets(a, b)) { *all = true; return; }
+    const EdgeSet& left = edge(col);
+    const EdgeSet& right = edge(col + 1);
+    if (left.all || right.all) { *all = true; return; }
+    addSpans(left, a, out);
+    addSpans(right, b, out);
+    out->normalize();
+    // The gaps between the edge spans, cut at the stationary values inside the column.
+    const JointRange r2{grid_.lower(1), grid_.upper(1)};
+    double cuts[PolygonGeometry<V>::kMaxCandidates * 3 + 2];
+    int m = 0;
+    for (int i = 0; i < g_.n_candidates; ++i) {
+      const double q1 = a + wrapTwoPi(g_.cand_q1[i] - a);
+      if (q1 > b) continue;
+      const double q2 = g_.cand_q2[i];
+      for (int k = -1; k <= 1; ++k) {
+        const double y = r2.lower + wrapTwoPi(q2 - r2.lower) + k * kTwoPi;
+        if (y > r2.lower && y < r2.upper) cuts[m++] = y;
+      }
+    }
+    std::sort(cuts, cuts + m);
+    Spans found;
+    double g0 = r2.lower;
+    int c = 0;
+    const int spans_before = out->n;
+    for (int i = 0; i <= spans_before; ++i) {
+      const double g1 = i < spans_before ? out->v[i].lo : r2.upper;
+      if (g1 > g0) {
+        double u = g0;
+        while (c < m && cuts[c] <= g0) ++c;
+        while (true) {
+          const double w = (c < m && cuts[c] < g1) ? cuts[c] : g1;
+          if (w > u && g_.rigidHits(0.5 * (u + w), a, b))
+            found.add(u == r2.lower ? u - 1.0 : u, w == r2.upper ? w + 1.0 : w);
+          if (w >= g1) break;
+          u = w;
+          ++c;
+        }
+      }
+      if (i < spans_before) g0 = std::max(g0, out->v[i].hi);
+    }
+    for (int i = 0; i < found.n; ++i) out->add(found.v[i].lo, found.v[i].hi);
+  }
+
+ private:
+  /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
+  struct EdgeSet {
+    static constexpr int kCapacity = 3 * static_cast<int>(V);
+    Arc arc[kCapacity];
+    int n = 0;
+    bool all = false;
+  };
+
+  void edgeSet(double q1, EdgeSet* out) const {
+    out->n = 0;
+    out->all = false;
+    const Point2 e = g_.l1 * Point2(std::cos(q1), std::sin(q1));
+    g_.linkArcs(e, g_.l2, 1, [&](const Arc& arc) {
+      if (arc.full()) out->all = true;
+      else if (out->n < EdgeSet::kCapacity) out->arc[out->n++] = arc;
+    });
+  }
+
+  const EdgeSet& edge(int i) {
+    for (int k = 0; k < 2; ++k)
+      if (cache_index_[k] == i) return cache_[k];
+    const int slot = cache_index_[0] == i - 1 ? 1 : 0;
+    edgeSet(grid_.edge(0, i), &cache_[slot]);
+    cache_index_[slot] = i;
+    return cache_[slot];
+  }
+
+  /// Adds the forearm directions s at joint-1 angle q1 as q2 spans, every 2 pi copy that
+  /// meets the q2 range (widened a little so that the range's ends are covered).
+  void addSpans(const EdgeSet& s, double q1, Spans* out) const {
+    const double lo2 = grid_.lower(1), hi2 = grid_.upper(1);
+    for (int i = 0; i < s.n; ++i) {
+      const double x0 = s.arc[i].centre - s.arc[i].half - q1, x1 = s.arc[i].centre + s.arc[i].half - q1;
+      const double k0 = std::floor((lo2 - 1.0 - x1) / kTwoPi);
+      for (double k = k0; x0 + k * kTwoPi < hi2 + 1.0; k += 1.0) {
+        const double u = x0 + k * kTwoPi, w = x1 + k * kTwoPi;
+        if (w > lo2 - 1.0 && u < hi2 + 1.0) out->add(u, w);
+      }
+    }
+  }
+
+  const PolygonGeometry<V>& g_;
+  const GridGeometry& grid_;
+  CellMode mode_;
+  unsigned links_;
+  EdgeSet cache_[2];
+  int cache_index_[2] = {-2, -2};
+};
+
+template <std::size_t V>
+bool upperArmMotionHits(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi) {
+  PolygonGeometry<V> g;
+  makePolygonGeometry(robot, s, clearance, 0.0, &g, false);
+  if (q1_hi - q1_lo >= kTwoPi) return g.upper.all || g.upper.n > 0;
+  return g.upper.meets(q1_lo, q1_hi);
+}
+
+}  // namespace detail
+}  // namespace scara_planner
