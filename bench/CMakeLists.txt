@@ -38,3 +38,10 @@ target_compile_options(cspace_hash PRIVATE -Wall -Wextra)
 add_executable(trajectory_hash trajectory_hash.cpp)
 target_link_libraries(trajectory_hash PRIVATE scara_planner_tools)
 target_compile_options(trajectory_hash PRIVATE -Wall -Wextra)
+
+# The workcell benchmark: boxes and a fence, exact polygon C-space against the per-cell test,
+# a circle cover and OMPL RRTConnect (bench/README.md).
+add_executable(bench_workcell bench_workcell.cpp)
+target_include_directories(bench_workcell PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(bench_workcell PRIVATE scara_planner::core ${OMPL_LIBRARIES})
+target_compile_options(bench_workcell PRIVATE -Wall -Wextra)

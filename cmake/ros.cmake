@@ -6,7 +6,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp message_generation std_msgs geometry_msgs sensor_msgs trajectory_msgs visualization_msgs
   nav_msgs tf2 tf2_ros)
 
-add_message_files(DIRECTORY msg FILES Circle.msg CircleObstacles.msg)
+add_message_files(DIRECTORY msg FILES Circle.msg CircleObstacles.msg PolygonObstacle.msg Workcell.msg)
 add_service_files(DIRECTORY srv FILES Plan.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs)
 

@@ -33,14 +33,11 @@ class MapCollisionChecker {
   /// because it comes within `tol` metres of the inflated obstacles is reported as not free,
   /// so a larger tol bounds the work of grazing motions without weakening a "free" answer.
   bool segmentFree(const JointVector& a, const JointVector& b, double extra = 0.0, double tol = 1e-10) const {
-    bool free = true;
-    const Robot& r = map_->robot();
-    const double c = clearance() + (extra > 0.0 ? extra : 0.0);
-    map_->forEachObstacle([&](ObstacleId, const typename Map::ShapeType& shape) {
-      if (free && map_->blocksLinks(shape) && !motionFree(r, shape, c, a, b, tol)) free = false;
-    });
-    return free;
+    return map_->motionFree(a, b, clearance() + (extra > 0.0 ? extra : 0.0), tol);
   }
+
+  /// Actual clearance of a pose and the obstacle and link attaining it (ObstacleMap::clearanceAt).
+  double clearanceAt(const ArmPose& pose, ObstacleId* id, int* link) const { return map_->clearanceAt(pose, id, link); }
 
   /// Visits every obstacle that can touch the links as f(const Map::ShapeType&).
   template <typename F>
@@ -59,8 +56,8 @@ MapCollisionChecker<Map> makeCollisionChecker(const Map& map) {
   return MapCollisionChecker<Map>(map);
 }
 
-/// Where a clearance is attained. link: 0 upper arm, 1 forearm; obstacle: visiting order of
-/// forEachObstacle (the obstacle's index for maps filled by assign/setObstacles).
+/// Where a clearance is attained. link: 0 upper arm, 1 forearm; obstacle: its ObstacleId (the
+/// obstacle's index for maps filled by assign/setObstacles).
 struct ClearanceWitness {
   double value = std::numeric_limits<double>::infinity();  ///< metres; +inf without obstacles
   JointVector q{0.0, 0.0};
@@ -72,21 +69,16 @@ struct ClearanceWitness {
 /// Actual clearance of one configuration: min over obstacles and links of the distance from
 /// the link's surface to the obstacle's forbidden region (linkMargin with the link radius),
 /// metres; +inf without obstacles. Negative = overlap (for a polygon, a lower bound on the
-/// depth).
+/// depth). Checker: robot() and clearanceAt(pose, &id, &link), e.g. MapCollisionChecker.
 template <typename Checker>
 ClearanceWitness configurationClearance(const Checker& checker, const JointVector& q) {
   const Robot& robot = checker.robot();
   const ArmPose pose = forwardKinematics(robot, q);
   ClearanceWitness w;
   w.q = q;
-  std::uint32_t index = 0;
-  checker.forEachObstacle([&](const auto& shape) {
-    const double m1 = linkMargin(shape, pose, 0, robot.link_radius[0]);
-    const double m2 = linkMargin(shape, pose, 1, robot.link_radius[1]);
-    if (m1 < w.value) { w.value = m1; w.obstacle = index; w.link = 0; }
-    if (m2 < w.value) { w.value = m2; w.obstacle = index; w.link = 1; }
-    ++index;
-  });
+  ObstacleId id = 0;
+  w.value = checker.clearanceAt(pose, &id, &w.link);
+  w.obstacle = id;
   return w;
 }
 

@@ -14,9 +14,13 @@ struct ArmPose {
   Point2 tip;    ///< end of the forearm (tool axis), metres
 };
 
-enum class Elbow : std::uint8_t { kLeft, kRight };
+/// The elbow of a configuration (kLeft: q2 < 0, kRight: q2 > 0), or, as a preference for a
+/// Cartesian goal, kAuto: either, whichever plans faster. Kinematics never returns kAuto.
+enum class Elbow : std::uint8_t { kLeft, kRight, kAuto };
 
-constexpr const char* toString(Elbow e) { return e == Elbow::kLeft ? "left" : "right"; }
+constexpr const char* toString(Elbow e) {
+  return e == Elbow::kLeft ? "left" : (e == Elbow::kRight ? "right" : "auto");
+}
 
 inline Elbow elbowOf(const JointVector& q) { return q.y() < 0.0 ? Elbow::kLeft : Elbow::kRight; }
 

@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "scara_planner/collision.hpp"
+#include "scara_planner/detail/bounding_tree.hpp"
 #include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"
 #include "scara_planner/detail/shape_column.hpp"
@@ -90,6 +91,7 @@ class ObstacleMap {
     options_ = options;
     slots_.clear();
     free_slots_.clear();
+    tree_valid_ = false;
     active_count_ = 0;
     columns_rasterized_ = 0;
     configured_ = true;
@@ -114,10 +116,10 @@ class ObstacleMap {
   template <std::size_t V>
   [[nodiscard]] Status add(const BasicShape<V>& shape, ObstacleId* id = nullptr) {
     if (!configured_) return Status::kNotConfigured;
+    const Status s = validate(shape);
+    if (s != Status::kOk) return s;
     ShapeType c;
     if (!c.assign(shape)) return Status::kCapacityExceeded;
-    const Status s = validate(c);
-    if (s != Status::kOk) return s;
     if (active_count_ >= kMaxObstacles) return Status::kCapacityExceeded;
     std::size_t slot;
     if (!free_slots_.empty()) {
@@ -139,6 +141,7 @@ class ObstacleMap {
     if (id >= slots_.size() || !slots_[id].active) return Status::kInvalidArgument;
     Slot& gone = slots_[id];
     gone.active = false;
+    tree_valid_ = false;
     ++revision_;
     --active_count_;
     const bool pushed = free_slots_.pushBack(id);  // capacity equals the slots' capacity
@@ -171,10 +174,10 @@ class ObstacleMap {
   [[nodiscard]] Status move(ObstacleId id, const BasicShape<V>& shape) {
     if (!configured_) return Status::kNotConfigured;
     if (id >= slots_.size() || !slots_[id].active) return Status::kInvalidArgument;
+    const Status s = validate(shape);
+    if (s != Status::kOk) return s;
     ShapeType c;
     if (!c.assign(shape)) return Status::kCapacityExceeded;
-    const Status s = validate(c);
-    if (s != Status::kOk) return s;
     const Status r = remove(id);
     if (r != Status::kOk) return r;
     SCARA_PLANNER_ASSERT(!free_slots_.empty() && free_slots_.back() == id);
@@ -203,6 +206,7 @@ class ObstacleMap {
   void clear() {
     slots_.clear();
     free_slots_.clear();
+    tree_valid_ = false;
     active_count_ = 0;
     ++revision_;
     clearBitmaps();
@@ -324,25 +328,66 @@ class ObstacleMap {
   /// Exact: does configuration q collide with any obstacle (using the options' clearance)?
   bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
 
-  /// Smallest margin over all obstacles (metres, +inf without any).
+  /// Smallest margin over all obstacles (metres, +inf without any), with the options'
+  /// clearance. Many obstacles are searched through the bounding-circle hierarchy: only those
+  /// whose enclosing circle is nearer than the best margin found are looked at.
   double minimumMargin(const JointVector& q) const {
     double m = std::numeric_limits<double>::infinity();
     if (active_count_ == 0) return m;
     const ArmPose pose = forwardKinematics(robot_, q);
-    for (const Slot& s : slots_)
-      if (s.active && s.n_ranges > 0) m = std::min(m, configurationMargin(robot_, pose, s.shape, options_.clearance));
+    const double c = options_.clearance;
+    forEachNear([&](const CircleObstacle& bound) { return configurationMargin(robot_, pose, bound, c) < m; },
+                [&](const Slot& s) {
+                  if (s.n_ranges > 0) m = std::min(m, configurationMargin(robot_, pose, s.shape, c));
+                  return true;
+                });
     return m;
   }
 
   /// Certified: is the straight joint-space motion a -> b collision-free?
   bool motionFree(const JointVector& a, const JointVector& b) const {
+    return motionFree(a, b, options_.clearance, 1e-10);
+  }
+  /// The same, keeping `clearance` metres (>= the options' clearance) from every obstacle;
+  /// see scara_planner::motionFree for `tol`. Obstacles whose enclosing circle (or a subtree's
+  /// circle) the motion provably keeps clear of are not looked at.
+  bool motionFree(const JointVector& a, const JointVector& b, double clearance, double tol) const {
     const double lo = std::min(a.x(), b.x()), hi = std::max(a.x(), b.x());
-    for (const Slot& s : slots_) {
-      if (!s.active || s.n_ranges == 0) continue;
-      if (hi - lo < kTwoPi && !s.shape.keepIn() && !detail::arcMeetsInterval(s.geometry.footprint, lo, hi)) continue;
-      if (!scara_planner::motionFree(robot_, s.shape, options_.clearance, a, b)) return false;
-    }
-    return true;
+    // The footprints hold for the options' clearance only.
+    const bool own = !(clearance > options_.clearance);
+    bool free = true;
+    forEachNear([&](const CircleObstacle& bound) { return scara_planner::motionFree(robot_, bound, clearance, a, b, tol) == false; },
+                [&](const Slot& s) {
+                  if (!blocksLinks(s.shape) || (own && s.n_ranges == 0)) return true;
+                  if (own && hi - lo < kTwoPi && !s.shape.keepIn() &&
+                      !detail::arcMeetsInterval(s.geometry.footprint, lo, hi))
+                    return true;
+                  free = scara_planner::motionFree(robot_, s.shape, clearance, a, b, tol);
+                  return free;
+                });
+    return free;
+  }
+
+  /// The actual clearance of a pose (no options' clearance: link surface to obstacle, metres,
+  /// +inf without obstacles; negative = overlap) and where it is attained: *id the obstacle,
+  /// *link 0 upper arm or 1 forearm. Obstacles that pass under the links are ignored.
+  double clearanceAt(const ArmPose& pose, ObstacleId* id = nullptr, int* link = nullptr) const {
+    double best = std::numeric_limits<double>::infinity();
+    const double r0 = robot_.link_radius[0], r1 = robot_.link_radius[1];
+    forEachNear(
+        [&](const CircleObstacle& bound) {
+          const CircleShape c = CircleShape::makeCircle(bound);
+          return std::min(linkMargin(c, pose, 0, r0), linkMargin(c, pose, 1, r1)) < best;
+        },
+        [&](const Slot& s) {
+          if (!blocksLinks(s.shape)) return true;
+          const double m0 = linkMargin(s.shape, pose, 0, r0), m1 = linkMargin(s.shape, pose, 1, r1);
+          const ObstacleId sid = static_cast<ObstacleId>(&s - slots_.data());
+          if (m0 < best) { best = m0; if (id) *id = sid; if (link) *link = 0; }
+          if (m1 < best) { best = m1; if (id) *id = sid; if (link) *link = 1; }
+          return true;
+        });
+    return best;
   }
 
   /// Blocked rows of one column for one obstacle and a subset of links, as disjoint inclusive
@@ -370,6 +415,47 @@ class ObstacleMap {
     int n_ranges = 0;
     bool active = false;
   };
+
+  using CircleShape = BasicShape<3>;
+  static constexpr std::size_t kTreeThreshold = detail::kBroadPhaseThreshold;
+
+  /// Visits the active slots whose enclosing circle may matter: descend(circle) says whether
+  /// a subtree under that circle may; visit(slot) returns false to stop. Fences and other
+  /// unbounded shapes are always visited.
+  template <typename Descend, typename Visit>
+  void forEachNear(Descend&& descend, Visit&& visit) const {
+    if (active_count_ <= kTreeThreshold) {
+      for (const Slot& s : slots_)
+        if (s.active && !visit(s)) return;
+      return;
+    }
+    if (!tree_valid_) buildTree();
+    for (std::uint32_t id : unbounded_)
+      if (!visit(slots_[id])) return;
+    bool go = true;
+    detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, [&](std::uint32_t id) {
+      go = visit(slots_[id]);
+      return go;
+    });
+  }
+
+  void buildTree() const {
+    tree_size_ = 0;
+    unbounded_.clear();
+    bool ok = bounds_.resize(slots_.size()) && tree_items_.resize(slots_.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; ok && i < slots_.size(); ++i) {
+      if (!slots_[i].active) continue;
+      bool bounded = true;
+      bounds_[i] = boundingCircle(slots_[i].shape, &bounded);
+      if (bounded) tree_items_[n++] = static_cast<std::uint32_t>(i);
+      else ok = unbounded_.pushBack(static_cast<std::uint32_t>(i));
+    }
+    if (ok) ok = tree_nodes_.resize(2 * n + 1);
+    SCARA_PLANNER_ASSERT(ok);  // every buffer holds at least as many entries as slots_
+    tree_size_ = detail::buildBoundingTree(bounds_.data(), tree_items_.data(), n, tree_nodes_.data());
+    tree_valid_ = true;
+  }
 
   static bool testColumn(const Buffer<std::uint64_t, kColumnWords>& set, int col) {
     return (set.data()[static_cast<std::size_t>(col) >> 6] >> (static_cast<unsigned>(col) & 63u)) & 1u;
@@ -412,6 +498,7 @@ class ObstacleMap {
     sl.shape = c;
     sl.geometry = detail::makeCircleGeometry(robot_, boundingCircle(c), options_.clearance, options_.tolerance);
     sl.active = true;
+    tree_valid_ = false;
     computeFootprint(&sl);
     ++active_count_;
     ++revision_;
@@ -655,6 +742,16 @@ class ObstacleMap {
   mutable Buffer<std::uint64_t, kBorderedWords> bordered_;
   mutable Buffer<std::uint64_t, kBandWords> bands_;  // columnBands()
   Buffer<Slot, MaxObstacles> slots_;
+  // The broad phase (forEachNear), rebuilt on first use after the obstacles change.
+  // A fixed-size map too small for the hierarchy keeps one-entry placeholders.
+  static constexpr std::size_t kTreeCap =
+      MaxObstacles == 0 ? 0 : (MaxObstacles <= detail::kBroadPhaseThreshold ? 1 : MaxObstacles);
+  static constexpr std::size_t kTreeNodes = kTreeCap == 0 ? 0 : 2 * kTreeCap + 1;
+  mutable Buffer<CircleObstacle, kTreeCap> bounds_;  // enclosing circle, by slot
+  mutable Buffer<std::uint32_t, kTreeCap> tree_items_, unbounded_;
+  mutable Buffer<detail::BoundingNode, kTreeNodes> tree_nodes_;
+  mutable std::size_t tree_size_ = 0;
+  mutable bool tree_valid_ = false;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
   // One bit per column each. pending_: see setDeferred(); fenced_: pending and already blocked
   // in the bitmaps; dirty_: may hold a blocked cell (a clear column need not be cleared).

@@ -124,9 +124,8 @@ inline double boundaryDistance(const Point2* v, std::size_t n, const Point2& a, 
   return d;
 }
 
-/// Is p strictly inside (not on the boundary)? Crossing number of a ray towards +x.
-inline bool strictlyInside(const Point2* v, std::size_t n, const Point2& p) {
-  if (boundaryDistance(v, n, p) == 0.0) return false;
+/// Crossing-number test for a point known not to lie on the boundary: inside?
+inline bool crossingInside(const Point2* v, std::size_t n, const Point2& p) {
   bool in = false;
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Point2& a = v[i];
@@ -139,10 +138,16 @@ inline bool strictlyInside(const Point2* v, std::size_t n, const Point2& p) {
   return in;
 }
 
+/// Is p strictly inside (not on the boundary)?
+inline bool strictlyInside(const Point2* v, std::size_t n, const Point2& p) {
+  if (boundaryDistance(v, n, p) == 0.0) return false;
+  return crossingInside(v, n, p);
+}
+
 /// Is p in the open forbidden region: strictly inside an obstacle, strictly outside a fence?
 inline bool inOpenRegion(const Point2* v, std::size_t n, bool keep_in, const Point2& p) {
   if (boundaryDistance(v, n, p) == 0.0) return false;
-  return strictlyInside(v, n, p) != keep_in;
+  return crossingInside(v, n, p) != keep_in;
 }
 
 /// Does the segment [a, b] meet the open forbidden region? The boundary cuts the segment into
@@ -182,10 +187,13 @@ inline bool segmentMeetsOpenRegion(const Point2* v, std::size_t n, bool keep_in,
 }
 
 /// Signed clearance of the segment [a, b] from the forbidden region: its distance from the
-/// region when it stays out of the open region, else minus the depth of the deeper end (a
-/// lower bound on the penetration, never 0: -tiny when both ends are out).
+/// region when it stays out of the open region; else negative: minus its distance from the
+/// boundary when it lies wholly in the region, minus the depth of its deeper end when it
+/// crosses the boundary (lower bounds on the penetration, never 0: -tiny at least).
 inline double segmentSignedDistance(const Point2* v, std::size_t n, bool keep_in, const Point2& a, const Point2& b) {
-  if (!segmentMeetsOpenRegion(v, n, keep_in, a, b)) return boundaryDistance(v, n, a, b);
+  const double d = boundaryDistance(v, n, a, b);
+  if (d > 0.0) return crossingInside(v, n, a) == keep_in ? d : -d;  // wholly on one side
+  if (!segmentMeetsOpenRegion(v, n, keep_in, a, b)) return 0.0;  // touching from outside
   double depth = 0.0;
   if (inOpenRegion(v, n, keep_in, a)) depth = std::max(depth, boundaryDistance(v, n, a));
   if (inOpenRegion(v, n, keep_in, b)) depth = std::max(depth, boundaryDistance(v, n, b));
@@ -195,14 +203,17 @@ inline double segmentSignedDistance(const Point2* v, std::size_t n, bool keep_in
 /// Does the link axis [a, b] inflated by delta collide with the polygon (see the file comment)?
 inline bool segmentCollides(const Point2* v, std::size_t n, bool keep_in, const Point2& a, const Point2& b,
                             double delta) {
-  if (delta > 0.0 && boundaryDistance(v, n, a, b) < delta) return true;
+  const double d = boundaryDistance(v, n, a, b);
+  if (d < delta) return true;
+  if (d > 0.0) return crossingInside(v, n, a) != keep_in;
   return segmentMeetsOpenRegion(v, n, keep_in, a, b);
 }
 
 /// Does the point p inflated by delta collide (a link end that decides a whole column)?
 inline bool pointCollides(const Point2* v, std::size_t n, bool keep_in, const Point2& p, double delta) {
-  if (delta > 0.0 && boundaryDistance(v, n, p) < delta) return true;
-  return inOpenRegion(v, n, keep_in, p);
+  const double d = boundaryDistance(v, n, p);
+  if (d < delta) return true;
+  return d > 0.0 && crossingInside(v, n, p) != keep_in;
 }
 
 /// The smallest circle about the vertices' bounding-box centre that holds every vertex.

@@ -14,6 +14,7 @@
 #include "scara_planner/jump_point.hpp"
 #include "scara_planner/path.hpp"
 #include "scara_planner/planner.hpp"
+#include "scara_planner/names.hpp"
 #include "scara_planner/clearance.hpp"
 #include "scara_planner/shortcut.hpp"
 #include "scara_planner/trajectory.hpp"

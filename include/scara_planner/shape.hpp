@@ -39,11 +39,16 @@ struct BasicShape {
   static_assert(MaxVertices >= 3 && MaxVertices <= kMaxPolygonVertices, "polygon capacity must be 3..64");
   static constexpr std::size_t kCapacity = MaxVertices;
 
+  BasicShape() {
+    for (Point2& p : vertices) p.setZero();  // Eigen leaves its vectors uninitialised
+  }
+
   ShapeKind kind = ShapeKind::kCircle;
   CircleObstacle circle{};                 ///< kCircle only
   std::array<Point2, MaxVertices> vertices{};  ///< kPolygon / kKeepIn: the first vertex_count
   std::size_t vertex_count = 0;
   double height = std::numeric_limits<double>::infinity();
+  bool bad_size = false;  ///< set by makeBox for a width or height that is not positive
 
   static BasicShape makeCircle(double x, double y, double radius) {
     BasicShape s;
@@ -71,8 +76,8 @@ struct BasicShape {
     Point2 v[4];
     for (int i = 0; i < 4; ++i) v[i] = Point2(cx + c * hx[i] - s * hy[i], cy + s * hx[i] + c * hy[i]);
     BasicShape out = makePolygon(v, 4);
-    // A degenerate box must be reported as such, not as a polygon error.
-    if (!(w > 0.0) || !(h > 0.0)) out.vertex_count = 0;
+    // A degenerate or mirrored box is refused as such (kBadSize), never fixed.
+    out.bad_size = !(w > 0.0) || !(h > 0.0);
     return out;
   }
 
@@ -89,6 +94,7 @@ struct BasicShape {
     circle = o.circle;
     vertex_count = o.vertex_count;
     height = o.height;
+    bad_size = o.bad_size;
     for (std::size_t i = 0; i < o.vertex_count; ++i) vertices[i] = o.vertices[i];
     return true;
   }
@@ -108,6 +114,7 @@ ShapeError shapeError(const BasicShape<V>& s, std::size_t* bad_vertex = nullptr)
       return ShapeError::kOutOfRange;
     return ShapeError::kNone;
   }
+  if (s.bad_size) return ShapeError::kBadSize;
   return polygon::validate(s.vertices.data(), s.vertex_count, V, bad_vertex);
 }
 

@@ -98,6 +98,73 @@ sp::Status circlesFromMessage(const scara_planner::CircleObstacles& msg, const P
   return sp::Status::kOk;
 }
 
+std::vector<sp::Shape> shapesFromCircles(const std::vector<sp::CircleObstacle>& circles) {
+  std::vector<sp::Shape> out;
+  out.reserve(circles.size());
+  for (const sp::CircleObstacle& c : circles) out.push_back(sp::Shape::makeCircle(c));
+  return out;
+}
+
+namespace {
+
+/// A polygon from message points: checked as sent (so that the error names what the sender
+/// sent), then transformed and checked again.
+sp::Status polygonFromPoints(const std::vector<geometry_msgs::Point>& pts, const std::string& name, sp::ShapeKind kind,
+                             const PlanarTransform& to_base, sp::Shape* out, std::string* error) {
+  std::vector<sp::Point2> raw, moved;
+  for (const geometry_msgs::Point& p : pts) {
+    raw.emplace_back(p.x, p.y);
+    moved.push_back(to_base.apply(raw.back()));
+  }
+  for (const std::vector<sp::Point2>* v : {&raw, &moved}) {
+    const sp::Shape shape = sp::Shape::makePolygon(v->data(), v->size(), kind);
+    std::size_t bad = 0;
+    const sp::ShapeError e = sp::shapeError(shape, &bad);
+    if (e != sp::ShapeError::kNone) {
+      *error = name + " (" + std::to_string(pts.size()) + " vertices)";
+      if (e != sp::ShapeError::kTooFewVertices && e != sp::ShapeError::kZeroArea)
+        *error += " vertex " + std::to_string(bad);
+      *error += ": " + std::string(sp::toString(e));
+      return sp::Status::kInvalidObstacle;
+    }
+    *out = shape;
+  }
+  return sp::Status::kOk;
+}
+
+}  // namespace
+
+sp::Status workcellFromMessage(const scara_planner::Workcell& msg, const PlanarTransform& to_base,
+                               std::size_t max_count, std::vector<sp::Shape>* out, std::string* error) {
+  const std::size_t total = msg.circles.size() + msg.polygons.size() + (msg.keep_in.empty() ? 0 : 1);
+  if (total > max_count) {
+    *error = std::to_string(total) + " obstacles (circles, polygons and the fence), more than the limit of " +
+             std::to_string(max_count) + " (parameter max_obstacles)";
+    return sp::Status::kCapacityExceeded;
+  }
+  scara_planner::CircleObstacles circles_msg;
+  circles_msg.circles = msg.circles;
+  std::vector<sp::CircleObstacle> circles;
+  const sp::Status s = circlesFromMessage(circles_msg, to_base, max_count, &circles, error);
+  if (s != sp::Status::kOk) return s;
+  std::vector<sp::Shape> shapes = shapesFromCircles(circles);
+  for (std::size_t i = 0; i < msg.polygons.size(); ++i) {
+    sp::Shape shape;
+    const sp::Status p = polygonFromPoints(msg.polygons[i].vertices, "polygons[" + std::to_string(i) + "]",
+                                           sp::ShapeKind::kPolygon, to_base, &shape, error);
+    if (p != sp::Status::kOk) return p;
+    shapes.push_back(shape);
+  }
+  if (!msg.keep_in.empty()) {
+    sp::Shape fence;
+    const sp::Status p = polygonFromPoints(msg.keep_in, "keep_in", sp::ShapeKind::kKeepIn, to_base, &fence, error);
+    if (p != sp::Status::kOk) return p;
+    shapes.push_back(fence);
+  }
+  out->swap(shapes);
+  return sp::Status::kOk;
+}
+
 sp::Status jointVectorFromArray(const std::vector<double>& values, const std::string& what, sp::JointVector* out,
                                 std::string* error) {
   if (values.size() != 2) {

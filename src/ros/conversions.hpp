@@ -42,6 +42,17 @@ bool planarTransformFromMessage(const geometry_msgs::Transform& msg, PlanarTrans
 sp::Status circlesFromMessage(const scara_planner::CircleObstacles& msg, const PlanarTransform& to_base,
                               std::size_t max_count, std::vector<sp::CircleObstacle>* out, std::string* error);
 
+/// The circles as core shapes, in the same order.
+std::vector<sp::Shape> shapesFromCircles(const std::vector<sp::CircleObstacle>& circles);
+
+/// Validates and transforms a Workcell message into the base frame: its circles, then its
+/// polygons, then the fence (when keep_in is not empty), in that order. kInvalidObstacle
+/// naming the shape and vertex ("polygons[2] vertex 3: two edges of the polygon cross"),
+/// kCapacityExceeded for more than max_count obstacles in all. *out is changed only on
+/// success.
+sp::Status workcellFromMessage(const scara_planner::Workcell& msg, const PlanarTransform& to_base,
+                               std::size_t max_count, std::vector<sp::Shape>* out, std::string* error);
+
 /// [q1, q2] from a service array. kInvalidArgument for a wrong count or a non-finite value.
 sp::Status jointVectorFromArray(const std::vector<double>& values, const std::string& what, sp::JointVector* out,
                                 std::string* error);

@@ -1,6 +1,8 @@
 #include "markers.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 namespace scara_planner_ros {
 
@@ -29,6 +31,40 @@ geometry_msgs::Point point(const sp::Point2& p, double z) {
   return g;
 }
 
+/// Triangles of a simple polygon (ear clipping; either orientation), as index triples.
+std::vector<std::array<std::size_t, 3>> triangulate(const sp::Point2* v, std::size_t n) {
+  std::vector<std::array<std::size_t, 3>> out;
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  const double orient = sp::polygon::doubleArea(v, n) > 0.0 ? 1.0 : -1.0;
+  auto cross = [](const sp::Point2& a, const sp::Point2& b, const sp::Point2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  while (idx.size() > 3) {
+    bool clipped = false;
+    for (std::size_t k = 0; k < idx.size() && !clipped; ++k) {
+      const std::size_t ia = idx[(k + idx.size() - 1) % idx.size()], ib = idx[k], ic = idx[(k + 1) % idx.size()];
+      if (orient * cross(v[ia], v[ib], v[ic]) <= 0.0) continue;  // reflex or flat corner
+      bool empty = true;
+      for (std::size_t j : idx) {
+        if (j == ia || j == ib || j == ic) continue;
+        if (orient * cross(v[ia], v[ib], v[j]) >= 0.0 && orient * cross(v[ib], v[ic], v[j]) >= 0.0 &&
+            orient * cross(v[ic], v[ia], v[j]) >= 0.0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({ia, ib, ic});
+      idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(k));
+      clipped = true;
+    }
+    if (!clipped) break;  // only for a polygon validation would have refused
+  }
+  if (idx.size() == 3) out.push_back({idx[0], idx[1], idx[2]});
+  return out;
+}
+
 }  // namespace
 
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
@@ -41,14 +77,48 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
   if (scene.obstacles) {
     const std::size_t n = std::min(scene.obstacles->size(), style.max_obstacle_markers);
     for (std::size_t i = 0; i < n; ++i) {
-      const sp::CircleObstacle& c = (*scene.obstacles)[i];
+      const sp::Shape& shape = (*scene.obstacles)[i];
+      const double height = std::isfinite(shape.height) ? shape.height : style.obstacle_height;
+      if (shape.keepIn()) {
+        auto m = base("keep_in", static_cast<int>(i), visualization_msgs::Marker::LINE_STRIP, frame_id, stamp);
+        m.scale.x = 0.01;
+        for (std::size_t k = 0; k <= shape.vertex_count; ++k)
+          m.points.push_back(point(shape.vertices[k % shape.vertex_count], 0.005));
+        m.color.r = 0.95f;
+        m.color.g = 0.75f;
+        m.color.b = 0.1f;
+        out.markers.push_back(m);
+        continue;
+      }
+      if (shape.isPolygon()) {
+        // A prism: the walls and the top, as one triangle list.
+        auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::TRIANGLE_LIST, frame_id, stamp);
+        const sp::Point2* v = shape.vertices.data();
+        const std::size_t nv = shape.vertex_count;
+        for (std::size_t k = 0; k < nv; ++k) {
+          const sp::Point2& a = v[k];
+          const sp::Point2& b = v[(k + 1) % nv];
+          for (const geometry_msgs::Point& p : {point(a, 0.0), point(b, 0.0), point(b, height), point(a, 0.0),
+                                                point(b, height), point(a, height)})
+            m.points.push_back(p);
+        }
+        for (const auto& t : triangulate(v, nv))
+          for (std::size_t k : t) m.points.push_back(point(v[k], height));
+        m.color.r = 0.85f;
+        m.color.g = 0.25f;
+        m.color.b = 0.2f;
+        m.color.a = 0.8f;
+        out.markers.push_back(m);
+        continue;
+      }
+      const sp::CircleObstacle& c = shape.circle;
       auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, frame_id, stamp);
       m.pose.position.x = c.x;
       m.pose.position.y = c.y;
-      m.pose.position.z = 0.5 * style.obstacle_height;
+      m.pose.position.z = 0.5 * height;
       // RViz does not draw a zero-size cylinder; a point obstacle still shows as a thin post.
       m.scale.x = m.scale.y = std::max(2.0 * c.radius, 0.005);
-      m.scale.z = style.obstacle_height;
+      m.scale.z = height;
       m.color.r = 0.85f;
       m.color.g = 0.25f;
       m.color.b = 0.2f;

@@ -14,7 +14,7 @@
 namespace scara_planner_ros {
 
 struct MarkerStyle {
-  double obstacle_height = 0.3;        ///< m, cylinder height
+  double obstacle_height = 0.3;        ///< m, cylinder and prism height (when the obstacle has none)
   double arm_z = 0.3;                  ///< m, height of the link plane (as in the URDF)
   double link_width = 0.02;            ///< m, line width of drawn links
   int arm_poses = 8;                   ///< poses drawn along a plan, >= 2
@@ -25,13 +25,15 @@ struct MarkerStyle {
 /// Everything the markers show. `trajectory` may be empty (no plan yet).
 struct SceneView {
   const sp::Robot* robot = nullptr;
-  const std::vector<sp::CircleObstacle>* obstacles = nullptr;
+  const std::vector<sp::Shape>* obstacles = nullptr;  ///< circles, polygons, the fence
   const sp::Trajectory<>* trajectory = nullptr;  ///< the core trajectory (blended path + time law)
   const std::vector<std::uint32_t>* cell_ids = nullptr;
   const sp::GridGeometry* grid = nullptr;
 };
 
-/// A DELETEALL followed by the namespaces "obstacles", "arm_poses", "tool_trace", "cspace_path".
+/// A DELETEALL followed by the namespaces "obstacles" (circles as cylinders, polygons as
+/// prisms), "keep_in" (the fence as a closed line strip), "arm_poses", "tool_trace",
+/// "cspace_path".
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
                                             const std::string& frame_id, const ros::Time& stamp);
 

@@ -6,3 +6,5 @@
 #include <scara_planner/Circle.h>
 #include <scara_planner/CircleObstacles.h>
 #include <scara_planner/Plan.h>
+#include <scara_planner/PolygonObstacle.h>
+#include <scara_planner/Workcell.h>

@@ -216,6 +216,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   visualization_timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / params_.visualization_rate),
                                                &PlannerRos::visualizationTimerCallback, this);
   obstacles_sub_ = nh_.subscribe("obstacles", 10, &PlannerRos::obstaclesCallback, this);
+  workcell_sub_ = nh_.subscribe("workcell", 10, &PlannerRos::workcellCallback, this);
   plan_srv_ = nh_.advertiseService("plan", &PlannerRos::planCallback, this);
   ok_ = true;
   const sp::GridGeometry& g = planner_.grid();
@@ -243,27 +244,31 @@ void PlannerRos::logRejected(const std::string& what) {
   suppressed_logs_ = 0;
 }
 
-void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg) {
-  // Transform and validate without the lock: tf2's buffer is thread-safe, planning goes on.
-  PlanarTransform to_base;
-  const std::string& frame = msg->header.frame_id;
-  if (!frame.empty() && frame != params_.base_frame) {
-    geometry_msgs::TransformStamped tf;
-    try {
-      tf = tf_buffer_.lookupTransform(params_.base_frame, frame, msg->header.stamp,
-                                      ros::Duration(params_.transform_timeout));
-    } catch (const tf2::TransformException& e) {
-      logRejected("obstacles rejected, previous obstacles kept: no transform from '" + frame + "' to '" +
-                  params_.base_frame + "': " + e.what());
-      return;
-    }
-    std::string why;
-    if (!planarTransformFromMessage(tf.transform, &to_base, &why)) {
-      logRejected("obstacles rejected, previous obstacles kept: frame '" + frame + "' -> '" + params_.base_frame +
-                  "': " + why);
-      return;
-    }
+bool PlannerRos::transformToBase(const std_msgs::Header& header, const char* what, PlanarTransform* to_base) {
+  // Without the lock: tf2's buffer is thread-safe, planning goes on.
+  *to_base = PlanarTransform{};
+  const std::string& frame = header.frame_id;
+  if (frame.empty() || frame == params_.base_frame) return true;
+  geometry_msgs::TransformStamped tf;
+  try {
+    tf = tf_buffer_.lookupTransform(params_.base_frame, frame, header.stamp, ros::Duration(params_.transform_timeout));
+  } catch (const tf2::TransformException& e) {
+    logRejected(std::string(what) + " rejected, previous obstacles kept: no transform from '" + frame + "' to '" +
+                params_.base_frame + "': " + e.what());
+    return false;
   }
+  std::string why;
+  if (!planarTransformFromMessage(tf.transform, to_base, &why)) {
+    logRejected(std::string(what) + " rejected, previous obstacles kept: frame '" + frame + "' -> '" +
+                params_.base_frame + "': " + why);
+    return false;
+  }
+  return true;
+}
+
+void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg) {
+  PlanarTransform to_base;
+  if (!transformToBase(msg->header, "obstacles", &to_base)) return;
   std::vector<sp::CircleObstacle> circles;
   std::string why;
   const sp::Status s = circlesFromMessage(*msg, to_base, params_.max_obstacles, &circles, &why);
@@ -271,21 +276,47 @@ void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPt
     logRejected("obstacles rejected, previous obstacles kept: " + errorMessage(s, why));
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  const sp::Status applied = applyObstacles(circles);
-  if (applied != sp::Status::kOk) {
-    logRejected("obstacles rejected, previous obstacles kept: " + errorMessage(applied));
+  acceptObstacles(shapesFromCircles(circles), msg->header, "obstacles");
+}
+
+void PlannerRos::workcellCallback(const scara_planner::Workcell::ConstPtr& msg) {
+  PlanarTransform to_base;
+  if (!transformToBase(msg->header, "workcell", &to_base)) return;
+  std::vector<sp::Shape> shapes;
+  std::string why;
+  const sp::Status s = workcellFromMessage(*msg, to_base, params_.max_obstacles, &shapes, &why);
+  if (s != sp::Status::kOk) {
+    logRejected("workcell rejected, previous obstacles kept: " + errorMessage(s, why));
     return;
   }
-  obstacles_header_ = msg->header;
+  acceptObstacles(shapes, msg->header, "workcell");
+}
+
+void PlannerRos::acceptObstacles(const std::vector<sp::Shape>& shapes, const std_msgs::Header& header,
+                                 const char* what) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const sp::Status applied = applyObstacles(shapes);
+  if (applied != sp::Status::kOk) {
+    logRejected(std::string(what) + " rejected, previous obstacles kept: " + errorMessage(applied));
+    return;
+  }
+  obstacles_header_ = header;
   if (obstacles_header_.frame_id.empty()) obstacles_header_.frame_id = params_.base_frame;
   visualization_dirty_ = true;
   checkActiveTrajectoryLocked();
 }
 
-sp::Status PlannerRos::applyObstacles(const std::vector<sp::CircleObstacle>& circles) {
+sp::Status PlannerRos::applyObstacles(const std::vector<sp::Shape>& circles) {
   auto& map = planner_.obstacleMapAsIs();  // changes only: nothing to rasterise first
-  auto same = [](const sp::CircleObstacle& a, const sp::CircleObstacle& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; };
+  auto same = [](const sp::Shape& a, const sp::Shape& b) {
+    if (a.kind != b.kind || a.height != b.height) return false;
+    if (a.kind == sp::ShapeKind::kCircle)
+      return a.circle.x == b.circle.x && a.circle.y == b.circle.y && a.circle.radius == b.circle.radius;
+    if (a.vertex_count != b.vertex_count) return false;
+    for (std::size_t i = 0; i < a.vertex_count; ++i)
+      if (a.vertices[i] != b.vertices[i]) return false;
+    return true;
+  };
   // A few circles moved (the usual sensor update): move only those, which re-rasterises (with
   // the default deferral: marks for the next plan) only their columns. Otherwise rebuild.
   if (circles.size() == obstacles_.size()) {

@@ -77,6 +77,11 @@ class PlannerRos {
   };
 
   void obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg);
+  void workcellCallback(const scara_planner::Workcell::ConstPtr& msg);
+  /// The planar transform from a message's frame into the base frame; false (logged) if none.
+  bool transformToBase(const std_msgs::Header& header, const char* what, PlanarTransform* to_base);
+  /// Applies a validated obstacle set received with header (under the lock).
+  void acceptObstacles(const std::vector<sp::Shape>& shapes, const std_msgs::Header& header, const char* what);
   void jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg);
   /// The `plan` service. The answer is a PlanReply: a scara_planner/PlanResponse on the wire
   /// whose points are sampled while it is serialised (plan_reply.hpp).
@@ -85,7 +90,7 @@ class PlannerRos {
   void visualizationTimerCallback(const ros::SteadyTimerEvent& event);
 
   // The functions below expect mutex_ to be held.
-  sp::Status applyObstacles(const std::vector<sp::CircleObstacle>& circles);
+  sp::Status applyObstacles(const std::vector<sp::Shape>& shapes);
   /// Plans start -> goal on the grid and runs the core trajectory layer on the path.
   PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal);
   /// Plans to the best IK solution of a Cartesian goal.
@@ -106,7 +111,7 @@ class PlannerRos {
   bool ok_ = false;
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
-  ros::Subscriber obstacles_sub_, joint_states_sub_;
+  ros::Subscriber obstacles_sub_, workcell_sub_, joint_states_sub_;
   ros::Publisher trajectory_pub_, markers_pub_, cspace_pub_, joint_states_pub_;
   ros::ServiceServer plan_srv_;
   ros::SteadyTimer execution_timer_, visualization_timer_;
@@ -116,7 +121,7 @@ class PlannerRos {
   mutable std::mutex mutex_;
   sp::Planner<> planner_;
   sp::PathResult<> path_;
-  std::vector<sp::CircleObstacle> obstacles_;            ///< in the base frame, same order as obstacle_ids_
+  std::vector<sp::Shape> obstacles_;                     ///< in the base frame, same order as obstacle_ids_
   std::vector<sp::ObstacleId> obstacle_ids_;
   std_msgs::Header obstacles_header_;
   ActiveTrajectory active_;

@@ -112,6 +112,130 @@ TEST(CirclesFromMessage, RejectsBadValuesAndKeepsOutput) {
             sp::Status::kInvalidObstacle);
 }
 
+namespace {
+geometry_msgs::Point msgPoint(double x, double y) {
+  geometry_msgs::Point p;
+  p.x = x;
+  p.y = y;
+  p.z = 0.7;  // ignored
+  return p;
+}
+scara_planner::PolygonObstacle polygonMsg(const std::vector<std::array<double, 2>>& pts) {
+  scara_planner::PolygonObstacle m;
+  for (const auto& p : pts) m.vertices.push_back(msgPoint(p[0], p[1]));
+  return m;
+}
+}  // namespace
+
+TEST(WorkcellFromMessage, CirclesThenPolygonsThenTheFenceTransformed) {
+  scara_planner::Workcell msg;
+  scara_planner::Circle c;
+  c.x = 0.5;
+  c.radius = 0.1;
+  msg.circles.push_back(c);
+  msg.polygons.push_back(polygonMsg({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.2}}));
+  msg.keep_in = {msgPoint(-1, -1), msgPoint(1, -1), msgPoint(1, 1), msgPoint(-1, 1)};
+  const spr::PlanarTransform tf{1.0, 2.0, 0.5 * sp::kPi};
+  std::vector<sp::Shape> out;
+  std::string error;
+  ASSERT_EQ(spr::workcellFromMessage(msg, tf, 10, &out, &error), sp::Status::kOk) << error;
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].kind, sp::ShapeKind::kCircle);
+  EXPECT_NEAR(out[0].circle.x, 1.0, 1e-12);
+  EXPECT_NEAR(out[0].circle.y, 2.5, 1e-12);
+  EXPECT_EQ(out[1].kind, sp::ShapeKind::kPolygon);
+  ASSERT_EQ(out[1].vertex_count, 3u);
+  // (0.1, 0.2) turned by 90 deg is (-0.2, 0.1), then moved by (1, 2).
+  EXPECT_NEAR(out[1].vertices[2].x(), 0.8, 1e-12);
+  EXPECT_NEAR(out[1].vertices[2].y(), 2.1, 1e-12);
+  EXPECT_EQ(out[2].kind, sp::ShapeKind::kKeepIn);
+  EXPECT_EQ(out[2].vertex_count, 4u);
+}
+
+TEST(WorkcellFromMessage, BadShapesAreNamedByArrayIndexAndVertexAndKeepTheOutput) {
+  const spr::PlanarTransform id;
+  struct Case {
+    std::vector<std::array<double, 2>> pts;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {{{0, 0}, {1, 0}}, "polygons[1] (2 vertices): a polygon needs at least 3 vertices"},
+      {{{0, 0}, {1, 0}, {2, 0}}, "polygons[1] (3 vertices): the polygon has zero area"},
+      {{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, "polygons[1] (4 vertices) vertex"},  // a bow tie
+      {{{0, 0}, {1, 0}, {1, 0}, {0, 1}}, "vertex 2: two consecutive vertices are equal"},
+      {{{0, 0}, {1, 0}, {kNaN, 1}}, "vertex 2: a value is not finite"},
+      {{{0, 0}, {2e6, 0}, {0, 1}}, "vertex 1: a coordinate or size exceeds 1e6 m"},
+  };
+  for (const Case& c : cases) {
+    scara_planner::Workcell msg;
+    msg.polygons.push_back(polygonMsg({{0, 0}, {1, 0}, {0, 1}}));
+    msg.polygons.push_back(polygonMsg(c.pts));
+    std::vector<sp::Shape> out(1, sp::Shape::makeCircle(9, 9, 1));
+    std::string error;
+    EXPECT_EQ(spr::workcellFromMessage(msg, id, 10, &out, &error), sp::Status::kInvalidObstacle) << c.expect;
+    EXPECT_NE(error.find(c.expect), std::string::npos) << error;
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].circle.x, 9.0);
+  }
+  scara_planner::Workcell fence;
+  fence.keep_in = {msgPoint(0, 0), msgPoint(1, 0)};
+  std::vector<sp::Shape> out;
+  std::string error;
+  EXPECT_EQ(spr::workcellFromMessage(fence, id, 10, &out, &error), sp::Status::kInvalidObstacle);
+  EXPECT_NE(error.find("keep_in (2 vertices)"), std::string::npos) << error;
+  scara_planner::Workcell many;
+  many.circles.resize(8);
+  many.polygons.resize(2, polygonMsg({{0, 0}, {1, 0}, {0, 1}}));
+  many.keep_in = {msgPoint(-1, -1), msgPoint(1, -1), msgPoint(1, 1)};
+  EXPECT_EQ(spr::workcellFromMessage(many, id, 10, &out, &error), sp::Status::kCapacityExceeded);
+  EXPECT_NE(error.find("11 obstacles"), std::string::npos) << error;
+}
+
+TEST(Markers, PolygonsArePrismsAndTheFenceAClosedLineStrip) {
+  const sp::Point2 tri[3] = {{0.3, 0.0}, {0.5, 0.0}, {0.4, 0.2}};
+  const sp::Point2 ell[6] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};  // non-convex
+  const sp::Point2 fence[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  std::vector<sp::Shape> shapes{sp::Shape::makePolygon(tri, 3), sp::Shape::makePolygon(ell, 6),
+                                sp::Shape::makeKeepIn(fence, 4)};
+  shapes[0].height = 0.12;
+  sp::Robot robot;
+  spr::SceneView scene;
+  scene.robot = &robot;
+  scene.obstacles = &shapes;
+  spr::MarkerStyle style;
+  const auto markers = spr::makeMarkers(scene, style, "base", ros::Time(1.0));
+  int prisms = 0, fences = 0;
+  for (const auto& m : markers.markers) {
+    if (m.ns == "obstacles") {
+      ++prisms;
+      EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+      const std::size_t nv = m.id == 0 ? 3 : 6;
+      // 2 wall triangles per edge, n - 2 triangles on top.
+      EXPECT_EQ(m.points.size(), 3 * (2 * nv + nv - 2));
+      double top = 0.0, area = 0.0;
+      for (const auto& p : m.points) top = std::max(top, p.z);
+      EXPECT_DOUBLE_EQ(top, m.id == 0 ? 0.12 : style.obstacle_height);
+      // The top triangles cover the polygon's area exactly (ear clipping of the L shape).
+      for (std::size_t k = 6 * nv; k + 2 < m.points.size(); k += 3) {
+        const auto& a = m.points[k];
+        const auto& b = m.points[k + 1];
+        const auto& c = m.points[k + 2];
+        area += 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+      }
+      EXPECT_NEAR(area, m.id == 0 ? 0.02 : 3.0, 1e-12);
+    }
+    if (m.ns == "keep_in") {
+      ++fences;
+      EXPECT_EQ(m.type, visualization_msgs::Marker::LINE_STRIP);
+      ASSERT_EQ(m.points.size(), 5u);
+      EXPECT_EQ(m.points.front().x, m.points.back().x);
+      EXPECT_EQ(m.points.front().y, m.points.back().y);
+    }
+  }
+  EXPECT_EQ(prisms, 2);
+  EXPECT_EQ(fences, 1);
+}
+
 TEST(JointVectorFromArray, ChecksCountAndFiniteness) {
   sp::JointVector q(9, 9);
   std::string error;
@@ -404,7 +528,8 @@ TEST(Markers, ShowObstaclesArmTraceAndPath) {
   const std::vector<std::uint32_t> cells{1, 2};
   spr::SceneView scene;
   scene.robot = &cfg.robot;
-  scene.obstacles = &circles;
+  const std::vector<sp::Shape> shapes = spr::shapesFromCircles(circles);
+  scene.obstacles = &shapes;
   scene.trajectory = &traj;
   scene.cell_ids = &cells;
   scene.grid = &planner.grid();

@@ -325,28 +325,33 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   }
   // Upper arm: the base decides everything, or the union of the closed-form arcs.
   g->base_hits = polygon::pointCollides(g->v, s.vertex_count, g->keep_in, Point2::Zero(), g->delta[0]);
-  {
-    Events ev;
-    g->upper.n = 0;
-    g->upper.all = g->base_hits;
-    if (!g->base_hits) {
-      g->linkArcs(Point2::Zero(), g->l1, 0, [&](const Arc& arc) {
-        if (arc.full()) {
-          g->upper.all = true;
-          return;
-        }
-        ev.add(arc.centre - arc.half);
-        ev.add(arc.centre + arc.half);
-      });
-      if (!g->upper.all) {
-        // The union of the arcs, as the arcs between their sorted ends that some arc covers.
-        Events ends = ev;
-        arcsFromEvents(&ends, [&](double x) {
-          bool in = false;
-          g->linkArcs(Point2::Zero(), g->l1, 0, [&](const Arc& arc) { in = in || arcContains(arc, x); });
-          return in;
-        }, &g->upper);
+  g->upper.n = 0;
+  g->upper.all = g->base_hits;
+  if (!g->base_hits) {
+    // The union of the arcs: their intervals in [0, 2 pi) (an arc across 0 in two), sorted
+    // by start and merged.
+    constexpr int kMax = 6 * static_cast<int>(V) + 2;
+    Span iv[kMax];
+    int m = 0;
+    g->linkArcs(Point2::Zero(), g->l1, 0, [&](const Arc& arc) {
+      if (arc.full()) {
+        g->upper.all = true;
+        return;
       }
+      const double lo = wrapTwoPi(arc.centre - arc.half), hi = lo + 2.0 * arc.half;
+      if (m + 2 > kMax) return;
+      if (hi <= kTwoPi) {
+        iv[m++] = Span{lo, hi};
+      } else {
+        iv[m++] = Span{lo, kTwoPi};
+        iv[m++] = Span{0.0, hi - kTwoPi};
+      }
+    });
+    if (!g->upper.all) {
+      std::sort(iv, iv + m, [](const Span& x, const Span& y) { return x.lo < y.lo; });
+      for (int i = 0; i < m; ++i) g->upper.add(iv[i].lo, iv[i].hi);
+      // The arcs are open: one ending at 2 pi and one starting at 0 still leave 0 itself free,
+      // which AngleSet::meets treats as a touch (open ends), so they need no joining.
     }
   }
   if (!forearm_columns) return;
@@ -471,7 +476,7 @@ class PolygonRasterizer {
         while (c < m && cuts[c] <= g0) ++c;
         while (true) {
           const double w = (c < m && cuts[c] < g1) ? cuts[c] : g1;
-          if (w > u && g_.rigidHits(0.5 * (u + w), a, b))
+          if (w > u && !provenFree(0.5 * (u + w), a, b) && g_.rigidHits(0.5 * (u + w), a, b))
             found.add(u == r2.lower ? u - 1.0 : u, w == r2.upper ? w + 1.0 : w);
           if (w >= g1) break;
           u = w;
@@ -484,6 +489,18 @@ class PolygonRasterizer {
   }
 
  private:
+  /// Is the forearm held at q2 provably clear of the region for every q1 in [a, b]? A turn of
+  /// the whole arm by h about the base moves no forearm point by more than (L1 + L2) h, so a
+  /// margin above that at the column's middle settles it (one distance instead of the exact
+  /// rigid test, for the gaps away from the obstacle).
+  bool provenFree(double q2, double a, double b) const {
+    const double qm = 0.5 * (a + b);
+    const Point2 e = g_.l1 * Point2(std::cos(qm), std::sin(qm));
+    const Point2 t = e + g_.l2 * Point2(std::cos(qm + q2), std::sin(qm + q2));
+    const double d = polygon::segmentSignedDistance(g_.v, static_cast<std::size_t>(g_.n), g_.keep_in, e, t);
+    return d - g_.delta[1] > (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+  }
+
   /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
   struct EdgeSet {
     static constexpr int kCapacity = 3 * static_cast<int>(V);
