@@ -80,6 +80,8 @@ constexpr int kDirRow[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 namespace detail {
 template <typename Ws>
 class OpenList;
+template <typename Ws>
+class SlotHeap;
 
 /// One bit per 64 x 64 block of the row-major copy (filled by this search or not).
 constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
@@ -111,56 +113,26 @@ constexpr std::size_t guardedCapacity(std::size_t max_cells) {
 }
 }  // namespace detail
 
-template <std::size_t MaxCells = 0>
-class SearchWorkspace {
+/// Open cells a fixed-size workspace holds at once by default: 64 plus one per 8 cells (or
+/// every cell, whichever is fewer); 0 for growable storage. A search that needs more ends
+/// with kCapacityExceeded.
+constexpr std::size_t defaultOpenCapacity(std::size_t max_cells) {
+  return max_cells == 0 ? 0 : (64 + max_cells / 8 < max_cells ? 64 + max_cells / 8 : max_cells);
+}
+
+namespace detail {
+/// What both workspace layouts share: one state byte per cell (0 = unseen, else open or
+/// closed plus the parent direction), the jump point copies of the C-space and the move costs
+/// of the last search.
+template <std::size_t MaxCells>
+class SearchWorkspaceCommon {
  public:
-  struct HeapEntry {
-    double f;
-    double g;
-    CellIndex cell;
-  };
-  // Encodings of the first implementation's state array, kept for source compatibility; the
-  // state is now one byte per cell, read through closed() and parent().
-  static constexpr std::int32_t kUnseen = -1;
-  static constexpr std::int32_t kClosed = -2;
   static constexpr std::uint8_t kNoParent = 8;
 
-  /// Makes room for a grid of n cells (no-op if already large enough). kCapacityExceeded when
-  /// n exceeds a fixed capacity.
-  [[nodiscard]] Status reserve(std::size_t n) {
-    if (!g_.reserve(n) || !state_.reserve(n) || !nodes_.reserve(n) || !low_.reserve(n))
-      return Status::kCapacityExceeded;
-    if (n > reserved_) {  // possibly new, uninitialised state
-      reserved_ = n;
-      zero_upto_ = 0;
-    }
-    return Status::kOk;
-  }
-  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
-  [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    const std::size_t words = detail::guardedBitsWords(cols, rows);
-    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(words) || !touched_.reserve(cols * rows) ||
-        !jump_len_.reserve(cols * rows))
-      return Status::kCapacityExceeded;
-    if (words > guarded_reserved_) {  // possibly new memory: nothing in it is defined
-      guarded_reserved_ = words;
-      guarded_defined_ = 0;
-      guarded_from_ = nullptr;
-      row_words_zero_ = true;  // defineGuarded() zeroes it before the search uses it
-    }
-    return Status::kOk;
-  }
   /// Parent direction of a closed or open cell (0..7), or kNoParent for the start. After jump
   /// point search the parent lies one or more cells away in that direction.
   std::uint8_t parent(CellIndex c) const { return static_cast<std::uint8_t>(state_.data()[c] & kParentMask); }
   bool closed(CellIndex c) const { return (state_.data()[c] & kClosedBit) != 0; }
-  /// After jump point search: how many cells back, in the parent direction, the parent of an
-  /// open or closed cell with a parent lies.
-  std::uint32_t jumpLength(CellIndex c) const { return jump_len_.data()[c]; }
-  /// Cost from the start of an open or closed cell of the last search; +inf for an unseen one.
-  double g(CellIndex c) const {
-    return (state_.data()[c] & (kOpenBit | kClosedBit)) ? g_.data()[c] : std::numeric_limits<double>::infinity();
-  }
   /// The search that filled this workspace last.
   SearchAlgorithm lastAlgorithm() const { return last_; }
   /// Row-major 64 x 64 blocks that jump point searches have filled since the copies were last
@@ -168,9 +140,9 @@ class SearchWorkspace {
   std::size_t rowBlocksFilled() const {
     if (guarded_from_ == nullptr) return 0;
     const std::size_t cols = static_cast<std::size_t>(guarded_cols_), rows = static_cast<std::size_t>(guarded_rows_);
-    const std::uint64_t* filled = guarded_.data() + detail::guardedWords(cols, rows);
+    const std::uint64_t* filled = guarded_.data() + guardedWords(cols, rows);
     std::size_t n = 0;
-    for (std::size_t k = 0; k < detail::filledBlockWords(cols, rows); ++k)
+    for (std::size_t k = 0; k < filledBlockWords(cols, rows); ++k)
       n += static_cast<std::size_t>(__builtin_popcountll(filled[k]));
     return n;
   }
@@ -179,30 +151,22 @@ class SearchWorkspace {
     return k == 1 ? move_cost_[d] : static_cast<double>(k) * move_cost_[d];
   }
 
-  template <std::size_t M, typename Blocked, typename MoveCheck>
-  friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
-                            const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
-  template <std::size_t M>
-  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
-                                      const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
-                                      const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
-  template <typename Ws>
-  friend class detail::OpenList;
-
- private:
-  // Per cell: g, and one byte: 0 = unseen (one memset clears a search), else open or closed
-  // plus the parent direction. The open list (detail::OpenList) lives in nodes_ (radix
-  // buckets, singly linked) and low_ (the exact heap); both are touched only as far as used.
+  // Used by the searches (aStar, jumpPointSearch) only.
   static constexpr std::uint8_t kParentMask = 0x0F;
   static constexpr std::uint8_t kOpenBit = 0x40;
   static constexpr std::uint8_t kClosedBit = 0x80;
-  static constexpr std::uint32_t kNil = 0xFFFFFFFFu;
-  struct Node {  // a HeapEntry plus its bucket link, packed into 24 bytes
-    double f;
-    double g;
-    CellIndex cell;
-    std::uint32_t next;
-  };
+  /// Makes room for the state bytes of n cells and the jump point copies of `words` words;
+  /// false when a fixed capacity is too small.
+  [[nodiscard]] bool reserveCommon(std::size_t n, std::size_t words) {
+    if (!state_.reserve(n) || (words != 0 && !guarded_.reserve(words))) return false;
+    if (words > guarded_reserved_) {  // possibly new memory: nothing in it is defined
+      guarded_reserved_ = words;
+      guarded_defined_ = 0;
+      guarded_from_ = nullptr;
+      row_words_zero_ = true;  // defineGuarded() zeroes it before the search uses it
+    }
+    return true;
+  }
   /// Gives the first `words` words of guarded_ defined values (zero) where they have none yet.
   /// The copies are filled piecewise, with masked writes beside bits not filled yet, so every
   /// word they use must be defined from the start; each word is zeroed once per allocation.
@@ -216,18 +180,9 @@ class SearchWorkspace {
     const double m[8] = {c.along_q1, c.along_q1, c.along_q2, c.along_q2, c.diagonal, c.diagonal, c.diagonal, c.diagonal};
     for (int k = 0; k < 8; ++k) move_cost_[k] = m[k];
   }
-  ScratchArray<double, MaxCells> g_;
+
   ScratchArray<std::uint8_t, MaxCells> state_;
-  ScratchArray<Node, MaxCells> nodes_;
-  ScratchArray<HeapEntry, MaxCells> low_;
-  ScratchArray<std::uint64_t, detail::guardedCapacity(MaxCells)> guarded_;
-  // Jump point search: cells from each open or closed jump point back to its parent (valid
-  // where the state has a parent direction).
-  ScratchArray<std::uint32_t, MaxCells> jump_len_;
-  // Jump point search clears only the cells it touched: state_ is zero on [0, zero_upto_)
-  // except at touched_[0 .. touched_count_). A* and the no-path flood fill dirty everything.
-  ScratchArray<CellIndex, MaxCells> touched_;
-  std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
+  ScratchArray<std::uint64_t, guardedCapacity(MaxCells)> guarded_;
   // What guarded_ was built from (jump point search skips the copy while it is unchanged).
   const std::uint64_t* guarded_from_ = nullptr;
   std::size_t guarded_reserved_ = 0, guarded_defined_ = 0;  // guarded_: words asked for, words defined
@@ -238,9 +193,185 @@ class SearchWorkspace {
   // row_cols_ x row_rows_ grid as its block bits describe them.
   bool row_words_zero_ = true;
   int row_cols_ = 0, row_rows_ = 0;
-  std::uint32_t head_[65];  // bucket b's first node, valid where its bit is set
   double move_cost_[8] = {};
   SearchAlgorithm last_ = SearchAlgorithm::kAStar;
+};
+}  // namespace detail
+
+/// The caller-owned memory of aStar() and jumpPointSearch(), sized once by reserve(). Two
+/// layouts with the same expansion order and results:
+/// - MaxCells == 0 (growable, for hosts): per cell g, a parent jump length and a touched
+///   list, and an open list of lazily deleted entries (a radix heap, detail::OpenList) with
+///   room for one entry per cell, so that a search never runs out of room.
+/// - MaxCells > 0 (fixed, for firmware): per cell the state byte and one index (the open
+///   slot of an open cell, the jump length of a closed one), and MaxOpen open slots, each
+///   holding g, f and a place in an exact binary heap with decrease-key (detail::SlotHeap).
+///   A search that has more than MaxOpen cells open at once ends with kCapacityExceeded.
+///   Only open cells keep their g.
+template <std::size_t MaxCells = 0, std::size_t MaxOpen = defaultOpenCapacity(MaxCells)>
+class SearchWorkspace : public detail::SearchWorkspaceCommon<MaxCells> {
+  static_assert(MaxOpen > 0 && MaxOpen <= MaxCells, "a fixed workspace holds 1 .. MaxCells open cells");
+  using Base = detail::SearchWorkspaceCommon<MaxCells>;
+
+ public:
+  static constexpr bool kCompact = true;
+  static constexpr std::size_t kMaxOpen = MaxOpen;
+  /// The per-cell index: 16 bits where every cell index and jump length fits.
+  using Index = typename std::conditional<(MaxCells < 0xFFFFu), std::uint16_t, std::uint32_t>::type;
+  struct HeapEntry {
+    double f;
+    double g;
+    CellIndex cell;
+  };
+  struct Slot {
+    double f;
+    double g;
+    Index cell;
+    Index jump;  // jump point search: cells back to the parent
+    Index pos;   // place in heap_
+  };
+
+  /// Makes room for a grid of n cells. kCapacityExceeded when n exceeds MaxCells.
+  [[nodiscard]] Status reserve(std::size_t n) {
+    return n <= MaxCells && this->reserveCommon(n, 0) ? Status::kOk : Status::kCapacityExceeded;
+  }
+  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
+  [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
+    return cols * rows <= MaxCells && this->reserveCommon(cols * rows, detail::guardedBitsWords(cols, rows))
+               ? Status::kOk
+               : Status::kCapacityExceeded;
+  }
+  /// After jump point search: how many cells back, in the parent direction, the parent of an
+  /// open or closed cell with a parent lies.
+  std::uint32_t jumpLength(CellIndex c) const {
+    return this->closed(c) ? cell_index_[c] : slots_[cell_index_[c]].jump;
+  }
+  /// Cost from the start of an open cell of the last search; +inf for an unseen or closed one
+  /// (this layout keeps g only while a cell is open).
+  double g(CellIndex c) const {
+    return (this->state_.data()[c] & (Base::kOpenBit | Base::kClosedBit)) == Base::kOpenBit
+               ? slots_[cell_index_[c]].g
+               : std::numeric_limits<double>::infinity();
+  }
+
+  template <std::size_t M, std::size_t K, typename Blocked, typename MoveCheck>
+  friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
+                            const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  template <std::size_t M, std::size_t K>
+  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
+                                      const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
+                                      const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  template <typename Ws>
+  friend class detail::SlotHeap;
+
+ private:
+  // Jump point search: nothing to remember between searches (a search clears every state).
+  void clearForJumpPoint(std::size_t n) { std::memset(this->state_.data(), 0, n); }
+  void clearForAStar(std::size_t n) { std::memset(this->state_.data(), 0, n); }
+  void touch(CellIndex) {}
+  void untouchAll() {}
+  /// The flood fill's queue (see floodFill in jump_point.hpp): the heap's index array.
+  Index* floodQueue() { return heap_; }
+  static constexpr std::size_t floodQueueCapacity(std::size_t) { return MaxOpen; }
+
+  Index cell_index_[MaxCells];
+  Slot slots_[MaxOpen];
+  Index heap_[MaxOpen];  // [0, size): the heap of open slots; [size, MaxOpen): free slots
+};
+
+template <>
+class SearchWorkspace<0, 0> : public detail::SearchWorkspaceCommon<0> {
+  using Base = detail::SearchWorkspaceCommon<0>;
+
+ public:
+  static constexpr bool kCompact = false;
+  struct HeapEntry {
+    double f;
+    double g;
+    CellIndex cell;
+  };
+  // Encodings of the first implementation's state array, kept for source compatibility; the
+  // state is now one byte per cell, read through closed() and parent().
+  static constexpr std::int32_t kUnseen = -1;
+  static constexpr std::int32_t kClosed = -2;
+
+  /// Makes room for a grid of n cells (no-op if already large enough).
+  [[nodiscard]] Status reserve(std::size_t n) {
+    if (!g_.reserve(n) || !reserveCommon(n, 0) || !nodes_.reserve(n) || !low_.reserve(n))
+      return Status::kCapacityExceeded;
+    if (n > reserved_) {  // possibly new, uninitialised state
+      reserved_ = n;
+      zero_upto_ = 0;
+    }
+    return Status::kOk;
+  }
+  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
+  [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
+    if (reserve(cols * rows) != Status::kOk || !reserveCommon(cols * rows, detail::guardedBitsWords(cols, rows)) ||
+        !touched_.reserve(cols * rows) || !jump_len_.reserve(cols * rows))
+      return Status::kCapacityExceeded;
+    return Status::kOk;
+  }
+  /// After jump point search: how many cells back, in the parent direction, the parent of an
+  /// open or closed cell with a parent lies.
+  std::uint32_t jumpLength(CellIndex c) const { return jump_len_.data()[c]; }
+  /// Cost from the start of an open or closed cell of the last search; +inf for an unseen one.
+  double g(CellIndex c) const {
+    return (state_.data()[c] & (kOpenBit | kClosedBit)) ? g_.data()[c] : std::numeric_limits<double>::infinity();
+  }
+
+  template <std::size_t M, std::size_t K, typename Blocked, typename MoveCheck>
+  friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
+                            const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  template <std::size_t M, std::size_t K>
+  friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
+                                      const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
+                                      const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  template <typename Ws>
+  friend class detail::OpenList;
+
+ private:
+  // The open list (detail::OpenList) lives in nodes_ (radix buckets, singly linked) and low_
+  // (the exact heap); both are touched only as far as used.
+  static constexpr std::uint32_t kNil = 0xFFFFFFFFu;
+  struct Node {  // a HeapEntry plus its bucket link, packed into 24 bytes
+    double f;
+    double g;
+    CellIndex cell;
+    std::uint32_t next;
+  };
+  // Jump point search clears only the cells it touched: state_ is zero on [0, zero_upto_)
+  // except at touched_[0 .. touched_count_). A* and the no-path flood fill dirty everything.
+  void clearForJumpPoint(std::size_t n) {
+    if (zero_upto_ >= n) {
+      for (std::size_t i = 0; i < touched_count_; ++i) state_.data()[touched_.data()[i]] = 0;
+    } else {
+      std::memset(state_.data(), 0, n);
+      zero_upto_ = n;
+    }
+    touched_count_ = 0;
+  }
+  void clearForAStar(std::size_t n) {
+    std::memset(state_.data(), 0, n);
+    zero_upto_ = 0;  // every reached cell is left marked
+  }
+  void touch(CellIndex c) { touched_.data()[touched_count_++] = c; }
+  void untouchAll() {
+    zero_upto_ = 0;
+    touched_count_ = 0;
+  }
+  CellIndex* floodQueue() { return touched_.data(); }
+  static constexpr std::size_t floodQueueCapacity(std::size_t n) { return n; }
+
+  ScratchArray<double, 0> g_;
+  ScratchArray<Node, 0> nodes_;
+  ScratchArray<HeapEntry, 0> low_;
+  // Jump point search: cells from each open or closed jump point back to its parent (valid
+  // where the state has a parent direction).
+  ScratchArray<std::uint32_t, 0> jump_len_;
+  ScratchArray<CellIndex, 0> touched_;
+  std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
+  std::uint32_t head_[65];  // bucket b's first node, valid where its bit is set
 };
 
 namespace detail {
@@ -279,7 +410,18 @@ class OpenList {
 
   OpenList(Ws* ws, std::size_t n, double f_first)
       : g_(ws->g_.data()), state_(ws->state_.data()), nodes_(ws->nodes_.data()), low_(ws->low_.data()),
-        head_(ws->head_), n_(n), last_(keyBits(f_first)) {}
+        head_(ws->head_), jump_len_(ws->jump_len_.data()), n_(n), last_(keyBits(f_first)) {}
+
+  /// g of an open cell.
+  double g(CellIndex q) const { return g_[q]; }
+  /// Gives q (unseen or open, whose state the caller has just set open) cost g and key f.
+  /// False when no node was left for the entry (only possible if n live entries exist).
+  bool put(CellIndex q, bool /*was_open*/, double g, double f) {
+    g_[q] = g;
+    return push(Entry{f, g, q});
+  }
+  /// Jump point search: the open cell q's parent lies k cells back.
+  void setJump(CellIndex q, std::uint32_t k) { jump_len_[q] = k; }
 
   /// An entry is live while its cell is open with exactly this g.
   bool live(const Entry& e) const { return (state_[e.cell] & Ws::kClosedBit) == 0 && g_[e.cell] == e.g; }
@@ -424,16 +566,122 @@ class OpenList {
     return true;
   }
 
-  const double* g_;
+  double* g_;
   const std::uint8_t* state_;
   Node* nodes_;
   Entry* low_;
   std::uint32_t* head_;
+  std::uint32_t* jump_len_;
   std::size_t n_;
   std::size_t low_size_ = 0;
   std::uint64_t last_;
   std::uint64_t used_ = 0;  // bit b-1: bucket b non-empty
   std::uint32_t node_top_ = 0, free_list_ = kNil;
+};
+
+/// The open list of a fixed-size workspace: at most Ws::kMaxOpen open cells, each in one slot
+/// (g, f, cell) of an exact binary heap ordered by entryLess, whose place the slot remembers so
+/// that an improved cell moves in place (decrease-key). Each open cell has exactly one entry,
+/// so the order of expansion is the documented one, the same as detail::OpenList's. A popped
+/// cell's slot is freed and its jump length moved into the per-cell index.
+template <typename Ws>
+class SlotHeap {
+ public:
+  using Entry = typename Ws::HeapEntry;
+  using Index = typename Ws::Index;
+  static constexpr std::size_t kCapacity = Ws::kMaxOpen;
+
+  SlotHeap(Ws* ws, std::size_t /*n*/, double /*f_first*/)
+      : slots_(ws->slots_), heap_(ws->heap_), cell_index_(ws->cell_index_) {
+    for (std::size_t i = 0; i < kCapacity; ++i) heap_[i] = static_cast<Index>(i);
+  }
+
+  /// g of an open cell.
+  double g(CellIndex q) const { return slots_[cell_index_[q]].g; }
+  /// Gives q (unseen or open, whose state the caller has just set open) cost g and key f.
+  /// False when q is new and every slot is taken.
+  bool put(CellIndex q, bool was_open, double g, double f) {
+    std::size_t at;
+    if (was_open) {
+      at = slots_[cell_index_[q]].pos;
+    } else {
+      if (size_ == kCapacity) return false;
+      at = size_++;
+      const Index s = heap_[at];
+      cell_index_[q] = s;
+      slots_[s].cell = static_cast<Index>(q);
+      slots_[s].pos = static_cast<Index>(at);
+    }
+    Slot& slot = slots_[heap_[at]];
+    slot.f = f;
+    slot.g = g;
+    // A lower g lowers f or keeps it and loses the tie on g: the entry may move either way.
+    siftDown(siftUp(at));
+    return true;
+  }
+  /// Jump point search: the open cell q's parent lies k cells back.
+  void setJump(CellIndex q, std::uint32_t k) { slots_[cell_index_[q]].jump = static_cast<Index>(k); }
+  /// The least entry, removed (its cell's index then holds its jump length); false when empty.
+  bool pop(Entry* out) {
+    if (size_ == 0) return false;
+    const Index top = heap_[0];
+    const Slot& s = slots_[top];
+    *out = Entry{s.f, s.g, s.cell};
+    cell_index_[s.cell] = s.jump;
+    --size_;
+    if (size_ > 0) {
+      place(0, heap_[size_]);
+      siftDown(0);
+    }
+    heap_[size_] = top;  // free again
+    return true;
+  }
+
+ private:
+  using Slot = typename Ws::Slot;
+  bool less(Index a, Index b) const {
+    const Slot& x = slots_[a];
+    const Slot& y = slots_[b];
+    return entryLess(Entry{x.f, x.g, x.cell}, Entry{y.f, y.g, y.cell});
+  }
+  void place(std::size_t at, Index s) {
+    heap_[at] = s;
+    slots_[s].pos = static_cast<Index>(at);
+  }
+  std::size_t siftUp(std::size_t at) {
+    const Index s = heap_[at];
+    while (at > 0) {
+      const std::size_t p = (at - 1) >> 1;
+      if (!less(s, heap_[p])) break;
+      place(at, heap_[p]);
+      at = p;
+    }
+    place(at, s);
+    return at;
+  }
+  void siftDown(std::size_t at) {
+    const Index s = heap_[at];
+    for (;;) {
+      std::size_t c = 2 * at + 1;
+      if (c >= size_) break;
+      if (c + 1 < size_ && less(heap_[c + 1], heap_[c])) ++c;
+      if (!less(heap_[c], s)) break;
+      place(at, heap_[c]);
+      at = c;
+    }
+    place(at, s);
+  }
+
+  Slot* slots_;
+  Index* heap_;
+  Index* cell_index_;
+  std::size_t size_ = 0;
+};
+
+/// The open list a workspace layout uses.
+template <typename Ws>
+struct OpenListOf {
+  using type = typename std::conditional<Ws::kCompact, SlotHeap<Ws>, OpenList<Ws>>::type;
 };
 
 /// The octile heuristic: the exact obstacle-free cost to the goal cell.
@@ -489,11 +737,11 @@ class StopPoller {
 /// On success the path is read back with extractPath(). Statuses: kOk, kNoPath,
 /// kBudgetExhausted, kStopped, kCapacityExceeded. `options.algorithm` is not consulted here
 /// (the Planner dispatches).
-template <std::size_t MaxCells, typename Blocked, typename MoveCheck>
+template <std::size_t MaxCells, std::size_t MaxOpen, typename Blocked, typename MoveCheck>
 SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveCheck& move_ok, CellIndex start,
                    CellIndex goal, const MoveCosts& costs, const SearchOptions& options, const StopPredicate& stop,
-                   SearchWorkspace<MaxCells>* ws) {
-  using Ws = SearchWorkspace<MaxCells>;
+                   SearchWorkspace<MaxCells, MaxOpen>* ws) {
+  using Ws = SearchWorkspace<MaxCells, MaxOpen>;
   using Entry = typename Ws::HeapEntry;
   SearchResult result;
   result.algorithm = SearchAlgorithm::kAStar;
@@ -504,10 +752,8 @@ SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveC
   }
   SCARA_PLANNER_ASSERT(start < n && goal < n);
   ws->begin(SearchAlgorithm::kAStar, costs);
-  double* g = ws->g_.data();
   std::uint8_t* state = ws->state_.data();
-  std::memset(state, 0, n);
-  ws->zero_upto_ = 0;  // every reached cell is left marked
+  ws->clearForAStar(n);
 
   const int n1 = grid.cols();
   const int n2 = grid.rows();
@@ -521,7 +767,7 @@ SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveC
       -static_cast<std::int64_t>(n2) + 1, -static_cast<std::int64_t>(n2) - 1};
   const Cell sc = grid.cell(start);
   const double f_start = heuristic(sc.col, sc.row);
-  detail::OpenList<Ws> open(ws, n, f_start);
+  typename detail::OpenListOf<Ws>::type open(ws, n, f_start);
 
   const bool corner_cutting = options.corner_cutting;
   bool out_of_nodes = false;
@@ -540,17 +786,15 @@ SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveC
            blocked(static_cast<CellIndex>(static_cast<std::int64_t>(p) + (detail::kDirRow[k] > 0 ? 1 : -1)))))
         continue;
       const double ng = gp + move_cost[k];
-      if ((st & Ws::kOpenBit) && !(ng < g[q])) continue;
+      if ((st & Ws::kOpenBit) && !(ng < open.g(q))) continue;
       if (!move_ok(p, q)) continue;
-      g[q] = ng;
       state[q] = static_cast<std::uint8_t>(Ws::kOpenBit | k);
-      out_of_nodes |= !open.push(Entry{ng + heuristic(nc, nr), ng, q});
+      out_of_nodes |= !open.put(q, (st & Ws::kOpenBit) != 0, ng, ng + heuristic(nc, nr));
     }
   };
 
-  g[start] = 0.0;
   state[start] = static_cast<std::uint8_t>(Ws::kOpenBit | Ws::kNoParent);
-  open.push(Entry{f_start, 0.0, start});
+  (void)open.put(start, false, 0.0, f_start);
 
   detail::StopPoller poller(stop, options.stop_check_interval);
   Entry top;
@@ -584,10 +828,10 @@ SearchResult aStar(const GridGeometry& grid, const Blocked& blocked, const MoveC
 /// direction: the walk steps back cell by cell to the first closed cell whose g plus the
 /// segment's cost equals the cell's g exactly (the parent itself, or an equally good cell on
 /// the way), so the cells returned always form a path of the search's cost.
-template <std::size_t MaxCells>
-std::size_t extractPath(const GridGeometry& grid, const SearchWorkspace<MaxCells>& ws, CellIndex goal,
+template <std::size_t MaxCells, std::size_t MaxOpen>
+std::size_t extractPath(const GridGeometry& grid, const SearchWorkspace<MaxCells, MaxOpen>& ws, CellIndex goal,
                         CellIndex* cells, std::size_t capacity) {
-  using Ws = SearchWorkspace<MaxCells>;
+  using Ws = SearchWorkspace<MaxCells, MaxOpen>;
   const std::int64_t n2 = grid.rows();
   const std::int64_t n = static_cast<std::int64_t>(grid.cellCount());
   const bool multi = ws.lastAlgorithm() == SearchAlgorithm::kJumpPoint;

@@ -581,12 +581,13 @@ inline unsigned successorDirections(const GuardedBits& b, std::int64_t i, int d)
 /// list, `scanned` the cells jumped over; on kNoPath `reached` is the size of the start's
 /// component (counted by a flood fill). Statuses: kOk, kNoPath, kBudgetExhausted, kStopped,
 /// kCapacityExceeded.
-template <std::size_t MaxCells>
+template <std::size_t MaxCells, std::size_t MaxOpen>
 SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits,
                              const std::uint64_t* bordered_by_col, const std::uint64_t* column_bands,
                              std::uint64_t bits_revision, CellIndex start, CellIndex goal, const MoveCosts& costs,
-                             const SearchOptions& options, const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
-  using Ws = SearchWorkspace<MaxCells>;
+                             const SearchOptions& options, const StopPredicate& stop,
+                             SearchWorkspace<MaxCells, MaxOpen>* ws) {
+  using Ws = SearchWorkspace<MaxCells, MaxOpen>;
   using Entry = typename Ws::HeapEntry;
   SearchResult result;
   result.algorithm = SearchAlgorithm::kJumpPoint;
@@ -598,18 +599,8 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   }
   SCARA_PLANNER_ASSERT(start < n && goal < n);
   ws->begin(SearchAlgorithm::kJumpPoint, costs);
-  double* g = ws->g_.data();
   std::uint8_t* state = ws->state_.data();
-  CellIndex* touched = ws->touched_.data();
-  std::uint32_t* jump_len = ws->jump_len_.data();
-  if (ws->zero_upto_ >= n) {
-    for (std::size_t i = 0; i < ws->touched_count_; ++i) state[touched[i]] = 0;
-  } else {
-    std::memset(state, 0, n);
-    ws->zero_upto_ = n;
-  }
-  std::size_t& touched_count = ws->touched_count_;  // this search's touched cells, for the next one
-  touched_count = 0;
+  ws->clearForJumpPoint(n);  // afterwards the workspace notes the cells this search touches
   const std::size_t cols = static_cast<std::size_t>(n1), rows = static_cast<std::size_t>(n2);
   ws->defineGuarded(bordered_by_col ? detail::guardedRowWords(cols, rows) : detail::guardedBitsWords(cols, rows));
   detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col, column_bands);
@@ -635,11 +626,10 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   const std::int64_t offset[8] = {n2, -n2, 1, -1, n2 + 1, n2 - 1, -n2 + 1, -n2 - 1};
   const Cell sc = grid.cell(start);
   const double f_start = heuristic(sc.col, sc.row);
-  detail::OpenList<Ws> open(ws, n, f_start);
-  g[start] = 0.0;
+  typename detail::OpenListOf<Ws>::type open(ws, n, f_start);
   state[start] = static_cast<std::uint8_t>(Ws::kOpenBit | Ws::kNoParent);
-  touched[touched_count++] = start;
-  open.push(Entry{f_start, 0.0, start});
+  ws->touch(start);
+  (void)open.put(start, false, 0.0, f_start);
 
   // Besides every stop_check_interval expansions, poll after each million cells scanned: one
   // expansion may scan a long way on a large open grid.
@@ -673,61 +663,88 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
       const std::uint8_t st = state[q];
       if (st & Ws::kClosedBit) continue;
       const double ng = top.g + ws->segmentCost(static_cast<std::uint8_t>(d), k);
-      if ((st & Ws::kOpenBit) && !(ng < g[q])) continue;
-      g[q] = ng;
-      if (st == 0) touched[touched_count++] = q;
+      if ((st & Ws::kOpenBit) && !(ng < open.g(q))) continue;
+      if (st == 0) ws->touch(q);
       state[q] = static_cast<std::uint8_t>(Ws::kOpenBit | d);
-      jump_len[q] = k;
       const int qc = col + detail::kDirCol[d] * static_cast<int>(k);
       const int qr = row + detail::kDirRow[d] * static_cast<int>(k);
-      if (!open.push(Entry{ng + heuristic(qc, qr), ng, q})) {
+      if (!open.put(q, (st & Ws::kOpenBit) != 0, ng, ng + heuristic(qc, qr))) {
         result.status = Status::kCapacityExceeded;
         return result;
       }
+      open.setJump(q, k);
     }
   }
-  // No path: the start's component, flood-filled 8-connected with the node array as queue.
+  // No path: the start's component, flood-filled 8-connected through a ring queue in the
+  // workspace. Where the queue is full, a reached cell is only marked (kOpenBit) and queued by
+  // a later sweep over the grid, so a small queue (a fixed-size workspace's open slots) costs
+  // sweeps, never a wrong count; a growable workspace's queue holds every cell.
   std::memset(state, 0, n);
-  ws->zero_upto_ = 0;
-  touched_count = 0;
-  typename Ws::Node* queue = ws->nodes_.data();
-  std::size_t head = 0, tail = 0;
-  queue[tail++].cell = start;
-  state[start] = Ws::kClosedBit;
-  while (head < tail) {
-    const CellIndex p = queue[head++].cell;
-    const Cell pc = grid.cell(p);
-    const int col = pc.col, row = pc.row;
-    const std::int64_t gi = bits.at(col, row);
-    for (int d = 0; d < 8; ++d) {
-      if (bits.bit(gi + detail::kDirCol[d] * bits.stride() + detail::kDirRow[d])) continue;
-      const CellIndex q = static_cast<CellIndex>(static_cast<std::int64_t>(p) + offset[d]);
-      if (state[q] != 0) continue;
-      state[q] = Ws::kClosedBit;
-      queue[tail++].cell = q;
+  ws->untouchAll();
+  auto* queue = ws->floodQueue();
+  using QueueEntry = typename std::remove_pointer<decltype(queue)>::type;
+  const std::size_t capacity = Ws::floodQueueCapacity(n);
+  std::size_t head = 0, count = 0, reached = 1;
+  bool marked = false;  // some reached cell waits in the grid, not in the queue
+  auto enqueue = [&](CellIndex q) {
+    if (count == capacity) {
+      state[q] = Ws::kOpenBit;
+      marked = true;
+      return;
+    }
+    state[q] = Ws::kClosedBit;
+    std::size_t at = head + count;
+    queue[at >= capacity ? at - capacity : at] = static_cast<QueueEntry>(q);
+    ++count;
+  };
+  enqueue(start);
+  for (;;) {
+    while (count > 0) {
+      const CellIndex p = queue[head];
+      head = head + 1 == capacity ? 0 : head + 1;
+      --count;
+      const Cell pc = grid.cell(p);
+      const std::int64_t gi = bits.at(pc.col, pc.row);
+      for (int d = 0; d < 8; ++d) {
+        if (bits.bit(gi + detail::kDirCol[d] * bits.stride() + detail::kDirRow[d])) continue;
+        const CellIndex q = static_cast<CellIndex>(static_cast<std::int64_t>(p) + offset[d]);
+        if (state[q] != 0) continue;
+        ++reached;
+        enqueue(q);
+      }
+    }
+    if (!marked) break;
+    marked = false;
+    for (CellIndex c = 0; c < n; ++c) {
+      if (state[c] != Ws::kOpenBit) continue;
+      if (count == capacity) {
+        marked = true;
+        break;
+      }
+      enqueue(c);
     }
   }
-  result.reached = tail;
+  result.reached = reached;
   result.status = Status::kNoPath;
   return result;
 }
 
 /// jumpPointSearch() with the bordered column-major form but no block summary.
-template <std::size_t MaxCells>
+template <std::size_t MaxCells, std::size_t MaxOpen>
 SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits,
                              const std::uint64_t* bordered_by_col, std::uint64_t bits_revision, CellIndex start,
                              CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
-                             const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
+                             const StopPredicate& stop, SearchWorkspace<MaxCells, MaxOpen>* ws) {
   return jumpPointSearch(grid, blocked_bits, bordered_by_col, nullptr, bits_revision, start, goal, costs, options, stop,
                          ws);
 }
 
 /// jumpPointSearch() without the bordered column-major form: the search copies the C-space
 /// into that layout itself (into the workspace, kept while `bits_revision` is unchanged).
-template <std::size_t MaxCells>
+template <std::size_t MaxCells, std::size_t MaxOpen>
 SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* blocked_bits, std::uint64_t bits_revision,
                              CellIndex start, CellIndex goal, const MoveCosts& costs, const SearchOptions& options,
-                             const StopPredicate& stop, SearchWorkspace<MaxCells>* ws) {
+                             const StopPredicate& stop, SearchWorkspace<MaxCells, MaxOpen>* ws) {
   return jumpPointSearch(grid, blocked_bits, nullptr, nullptr, bits_revision, start, goal, costs, options, stop, ws);
 }
 

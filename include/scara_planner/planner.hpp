@@ -1,6 +1,8 @@
 // The facade that wires the pieces: robot + grid -> obstacle map (C-space) -> A* -> path.
 // Configure once, update obstacles incrementally, plan many times. MaxCells / MaxObstacles > 0
-// give fully static storage: after configure() nothing in the planner allocates.
+// give fully static storage: after configure() nothing in the planner allocates (with a
+// fixed-size PathResult, plan() allocates nothing either); MaxOpen bounds the cells a search
+// holds open at once (see SearchWorkspace). doc/firmware.md lists the bytes of each part.
 #pragma once
 
 #include <algorithm>
@@ -69,10 +71,12 @@ inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, i
 
 }  // namespace detail
 
-template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
+template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0, std::size_t MaxOpen = defaultOpenCapacity(MaxCells)>
 class Planner {
  public:
   using Map = ObstacleMap<MaxCells, MaxObstacles>;
+  using Workspace = SearchWorkspace<MaxCells, MaxOpen>;
+  /// A result that holds a path over every cell; plan() takes a PathResult of any capacity.
   using Result = PathResult<MaxCells>;
 
   /// Validates and applies the configuration; removes all obstacles. kInvalidRobot,
@@ -102,7 +106,6 @@ class Planner {
     map_.setDeferred(config.deferred_cspace);
     s = workspace_.reserve(grid.cellCount());
     if (s != Status::kOk) return s;
-    if (!scratch_.reserve(grid.cellCount())) return Status::kCapacityExceeded;
     const double s1 = grid.step(0), s2 = grid.step(1);
     MoveCosts costs;
     if (config.cost == CostModel::kJointDistance) {
@@ -132,7 +135,7 @@ class Planner {
   /// The search plan() runs: kJumpPoint or kAStar (kAuto resolved at configure()).
   SearchAlgorithm searchAlgorithm() const { return use_jump_point_ ? SearchAlgorithm::kJumpPoint : SearchAlgorithm::kAStar; }
   /// The search state of the last plan() (costs, parents, jump point copies), read-only.
-  const SearchWorkspace<MaxCells>& workspace() const { return workspace_; }
+  const Workspace& workspace() const { return workspace_; }
   /// The obstacle map, every column rasterised first (with deferral, that is where the work
   /// plan() did not need is done): its cells are exact whichever way it is read. Changes made
   /// through it (add, move, remove) are deferred again until the next plan() or obstacles().
@@ -164,7 +167,8 @@ class Planner {
   /// collision-free. Statuses: kOk, kInvalidArgument, kNotConfigured, kStartOutOfLimits,
   /// kGoalOutOfLimits, kStartInCollision, kGoalInCollision, kStartCellBlocked,
   /// kGoalCellBlocked, kNoPath (with reachable_cells), kBudgetExhausted, kStopped,
-  /// kCapacityExceeded.
+  /// kCapacityExceeded (more than MaxOpen cells open at once, or a path of more cells than
+  /// `out` holds: PathResult<P> holds P cells and P + 2 waypoints).
   ///
   /// With deferral (PlannerConfig::deferred_cspace), pending columns read as blocked, so a
   /// search never enters one. plan() first rasterises the columns of the start and goal cells,
@@ -175,7 +179,8 @@ class Planner {
   /// does not rule out (all of them after kNoPath) and searches again; the second result is
   /// then optimal (a third search, after all columns, only if rounding made the bound fail
   /// again). expanded and scanned count every search; searches says how many ran.
-  [[nodiscard]] Status plan(const JointVector& start, const JointVector& goal, Result* out,
+  template <std::size_t MaxPathCells>
+  [[nodiscard]] Status plan(const JointVector& start, const JointVector& goal, PathResult<MaxPathCells>* out,
                             const PlanHooks& hooks = PlanHooks{}) {
     out->waypoints.clear();
     out->cell_ids.clear();
@@ -212,11 +217,28 @@ class Planner {
       out->status = sr.status;
       return out->status;
     }
-    const std::size_t len = extractPath(grid, workspace_, g, scratch_.data(), grid.cellCount());
-    SCARA_PLANNER_ASSERT(len > 0);
-    bool fits = out->waypoints.pushBack(start);
+    // A fixed-size result receives the cells in its own storage (no scratch to size), and so
+    // does any result of a fixed-size planner; a growable planner's growable result goes
+    // through the planner's scratch, which is never zeroed.
+    using Ids = decltype(out->cell_ids);
+    CellIndex* cells;
+    std::size_t capacity;
+    if (Ids::kFixed || MaxCells != 0) {
+      (void)out->cell_ids.resize(Ids::kFixed ? Ids::capacity() : grid.cellCount());
+      cells = out->cell_ids.data();
+      capacity = out->cell_ids.size();
+    } else {
+      (void)scratch_.reserve(grid.cellCount());
+      cells = scratch_.data();
+      capacity = grid.cellCount();
+    }
+    const std::size_t len = extractPath(grid, workspace_, g, cells, capacity);
+    out->cell_ids.clear();
+    // Only a full result makes the walk fail: the search ends at the goal, closed.
+    bool fits = len > 0 && out->waypoints.pushBack(start);
+    SCARA_PLANNER_ASSERT(fits || capacity < grid.cellCount());
     for (std::size_t i = 0; i < len && fits; ++i) {
-      const Cell c = grid.cell(scratch_.data()[i]);
+      const Cell c = grid.cell(cells[i]);
       fits = out->cell_ids.pushBack(grid.id(c)) && appendDistinct(&out->waypoints, grid.centre(c), false);
     }
     fits = fits && appendDistinct(&out->waypoints, goal, true);
@@ -329,7 +351,8 @@ class Planner {
     return false;
   }
 
-  Status checkEndpoints(const JointVector& start, const JointVector& goal, Result* out) {
+  template <typename R>
+  Status checkEndpoints(const JointVector& start, const JointVector& goal, R* out) {
     if (!configured_) return Status::kNotConfigured;
     if (!start.allFinite() || !goal.allFinite()) return Status::kInvalidArgument;
     const Robot& robot = map_.robot();
@@ -350,8 +373,13 @@ class Planner {
 
   PlannerConfig config_{};
   mutable Map map_;  // mutable: obstacles() const rasterises pending columns
-  SearchWorkspace<MaxCells> workspace_;
-  ScratchArray<CellIndex, MaxCells> scratch_;  // path cells, written before read: never zeroed
+  Workspace workspace_;
+  // Path cells of a growable planner's growable result, written before read: never zeroed.
+  struct NoScratch {
+    bool reserve(std::size_t) { return false; }
+    CellIndex* data() { return nullptr; }
+  };
+  typename std::conditional<MaxCells == 0, ScratchArray<CellIndex, 0>, NoScratch>::type scratch_;
   MoveCosts costs_{};
   Cell start_cell_{}, goal_cell_{};
   bool configured_ = false;
