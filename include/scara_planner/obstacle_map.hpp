@@ -45,8 +45,16 @@ struct CSpaceOptions {
   return Status::kOk;
 }
 
+/// The polygon capacity of an obstacle slot unless given: 64 (kMaxPolygonVertices) in a
+/// growable map, 8 in a fixed-size one (boxes and simple fixtures; each vertex costs 16 bytes
+/// per slot).
+constexpr std::size_t defaultVertexCapacity(std::size_t max_obstacles) {
+  return max_obstacles == 0 ? kMaxPolygonVertices : 8;
+}
+
 /// MaxVertices: the polygon capacity of each obstacle slot (3..64).
-template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0, std::size_t MaxVertices = kMaxPolygonVertices>
+template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0,
+          std::size_t MaxVertices = defaultVertexCapacity(MaxObstacles)>
 class ObstacleMap {
   static constexpr std::size_t kWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
   // (cols + 2)(rows + 2) <= 3 MaxCells + 6 for any grid of at most MaxCells cells.

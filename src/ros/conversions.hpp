@@ -97,8 +97,8 @@ constexpr std::int8_t kPathCellValue = 50;
 
 /// The C-space as an OccupancyGrid: cell (col, row) of the grid is map cell x = col, y = row,
 /// 100 where blocked, kPathCellValue on the given path, 0 elsewhere.
-template <std::size_t C, std::size_t O>
-nav_msgs::OccupancyGrid cspaceToOccupancyGrid(const sp::ObstacleMap<C, O>& map, const std::vector<std::uint32_t>& path,
+template <typename Map>
+nav_msgs::OccupancyGrid cspaceToOccupancyGrid(const Map& map, const std::vector<std::uint32_t>& path,
                                               const CSpaceLayout& layout, const std::string& frame_id,
                                               const ros::Time& stamp) {
   const sp::GridGeometry& g = map.grid();
