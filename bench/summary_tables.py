@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Prints the summary tables of doc/benchmarks.md from bench/results.json (Markdown).
+"""Prints the summary tables of doc/performance.md from bench/results.json (Markdown).
 
 Usage: bench/summary_tables.py [bench/results.json]
 One row per (problem, step): C-space, the default search (jump points) and plain A* against
 Boost.Graph and the flood fill, end to end, pipeline, memory, costs; then OMPL, the paired
-time-to-first-path rounds (ours and RRTConnect alternating in one process) and the targets.
+time-to-first-path rounds (the planner and RRTConnect alternating in one process) and the targets.
 """
 import json
 import sys
@@ -30,8 +30,8 @@ def main():
     def f(v, spec="%.3g"):
         return "-" if v is None else spec % v
 
-    print("| problem @ step | cells | C-space ms (conservative / centre / per-cell) | search ms: ours (jump points) / "
-          "ours A* / Boost / flood fill | expanded: jump points / A* / Boost | Boost / ours | Boost / ours A* | "
+    print("| problem @ step | cells | C-space ms (conservative / centre / per-cell) | search ms: scara (jump points) / "
+          "scara A* / Boost / flood fill | expanded: jump points / A* / Boost | Boost / scara | Boost / scara A* | "
           "end to end ms (default / deferral off) | pipeline ms | peak RSS MB (reused / fresh) | cost deg | grid / shortened length deg |")
     print("|---|---:|---|---|---|---:|---:|---:|---:|---|---:|---|")
     for key in order:
@@ -76,8 +76,8 @@ def main():
     paired = [key for key in order if groups[key].get("scara/end_to_end_paired")]
     if paired:
         print()
-        print("| problem @ step | ours end to end ms (median, min-max) | RRTConnect first path ms (median, min-max) | "
-              "RRTConnect / ours |")
+        print("| problem @ step | scara end to end ms (median, min-max) | RRTConnect first path ms (median, min-max) | "
+              "RRTConnect / scara |")
         print("|---|---|---|---:|")
         for key in paired:
             g = groups[key]
