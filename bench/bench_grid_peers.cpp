@@ -438,7 +438,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
     rows.push_back(r);
   }
 #else
-  // TODO(lead): shortening and time parameterisation, once shortcut.hpp / trajectory.hpp exist.
+  // Built without the trajectory layer: its rows say so.
   rows.push_back(notMeasured(pr, "shorten", "layer not available (include/scara_planner/shortcut.hpp)"));
   rows.push_back(notMeasured(pr, "time_parameterise", "layer not available (include/scara_planner/trajectory.hpp)"));
   rows.push_back(notMeasured(pr, "pipeline", "layer not available (needs shortening and time parameterisation)"));

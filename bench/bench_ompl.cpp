@@ -72,8 +72,8 @@ bool rrtConnectOnce(const Scenario& s, double* ms, double* length_deg) {
 }  // namespace
 
 Json runPairedChild(const Problem& pr, bool quick) {
-  // The time-to-first-path comparison, measured in one process: alternating blocks of our end
-  // to end (configure + setObstacles + plan on a reused Planner) and of RRTConnect solves, each
+  // The time-to-first-path comparison, measured in one process: alternating blocks of the planner's
+  // end to end (configure + setObstacles + plan on a reused Planner) and of RRTConnect solves, each
   // block one untimed run and then timed ones, so that both are timed warm, as in their own
   // children, and both over the same stretch of time (the machine's speed drifts).
   namespace sp = scara_planner;

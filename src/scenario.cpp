@@ -10,7 +10,7 @@
 namespace scara_planner {
 namespace {
 
-/// Carries the first error out of the nested readers without exceptions crossing our API.
+/// Carries the first error out of the nested readers without exceptions crossing the library's API.
 struct ParseError {
   int line;
   std::string message;

@@ -219,8 +219,8 @@ inline Scene makeScene(const RefRobot& robot,
     s.rho2[j] = circles[j].r + robot.r2 + clearance;
     // Global culling: link 1 lies in the disc of radius l1, link 2 in the
     // disc of radius l1 + l2, so dist >= |c| - reach.  A pair whose margin
-    // is provably >= 0 everywhere never needs evaluating.  (Kept exact: if
-    // the inequality is tight we keep the pair.)
+    // is provably >= 0 everywhere never needs evaluating.  (Kept exact: a
+    // pair whose inequality is tight is kept.)
     const double cn = std::sqrt(s.x[j] * s.x[j] + s.y[j] * s.y[j]);
     if (cn - robot.l1 - s.rho1[j] <= 0.0)
       s.live_pairs.push_back(static_cast<std::uint32_t>(2 * j));

@@ -2,7 +2,7 @@
 // the oracle (not the library) is wrong.
 //
 // Build stand-alone:
-//   g++ -std=c++17 -O2 -I/work/main/test test/reference/reference_test.cpp
+//   g++ -std=c++17 -O2 -Itest test/reference/reference_test.cpp
 //       -lgtest -lgtest_main -pthread
 #include "reference/reference.hpp"
 

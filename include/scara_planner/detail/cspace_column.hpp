@@ -2,7 +2,7 @@
 //
 // Upper arm: collides for q1 in one open arc (q2-independent), so it blocks whole columns.
 // Forearm: for a fixed q1 the forearm is a segment pivoting at the elbow, so its colliding q2
-// set is one open arc with closed-form ends. For a column [a, b] (conservative mode) we need
+// set is one open arc with closed-form ends. For a column [a, b] (conservative mode) the cells to block come from
 // the projection P = {q2 : some q1 in [a, b] collides}. P can only change membership where
 // (i) the fixed-q1 set at q1 = a or q1 = b starts or ends, or (ii) the inflated forearm
 // capsule at fixed q2, rotated rigidly about the base, becomes tangent to the circle of radius
