@@ -6,7 +6,9 @@ export DEBIAN_FRONTEND=noninteractive
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
-core=(build-essential cmake ninja-build pkg-config libeigen3-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev)
+# python3 and doxygen: the docs checks of ctest (test/docs).
+core=(build-essential cmake ninja-build pkg-config libeigen3-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev
+      python3 doxygen)
 ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-test-result
      python3-colcon-package-selection python3-colcon-parallel-executor python3-rostest rosbash
      python3-trajectory-msgs python3-visualization-msgs python3-sensor-msgs python3-nav-msgs

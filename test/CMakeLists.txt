@@ -19,7 +19,7 @@ endfunction()
 # a copy under test/scenarios keeps the tests self-contained.
 set(SCARA_PLANNER_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/test/scenarios CACHE PATH "Scenario files used by tests")
 
-foreach(dir reference core firmware cmake_import cli property viz)
+foreach(dir reference core firmware cmake_import cli property viz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

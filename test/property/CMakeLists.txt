@@ -1,4 +1,4 @@
-# Issue 6: randomised property tests against the independent reference, and named numerical
+# Randomised property tests against the independent reference, and named numerical
 # edge cases and input limits. See doc/reliability.md for the batches and how to replay a seed.
 set(_scara_property_libs)
 if(TARGET scara_planner_tools)
