@@ -277,12 +277,9 @@ class Trajectory {
   /// bit, as evaluate(t).
   TrajectoryState evaluateForward(double t, std::size_t* knot) const;
 
-  // Internal: filled by timeParameterize.
-  Path& mutablePath() { return path_; }
-  Knots& mutableKnots() { return knots_; }
-  void setLimits(const JointLimits& l) { limits_ = l; }
-
  private:
+  // Only timeParameterize fills a trajectory (path_, knots_, limits_), so its knots always
+  // satisfy the limits it was timed under.
   template <std::size_t P, std::size_t K>
   friend Status timeParameterize(const BlendedPath<P>&, const JointLimits&, const TimingOptions&, Trajectory<P, K>*);
 

@@ -245,9 +245,9 @@ Status timeParameterize(const BlendedPath<MaxPieces>& path, const JointLimits& l
   if (st != Status::kOk) return st;
   st = validate(options);
   if (st != Status::kOk) return st;
-  out->mutablePath() = path;
-  out->setLimits(limits);
-  auto& knots = out->mutableKnots();
+  out->path_ = path;
+  out->limits_ = limits;
+  auto& knots = out->knots_;
   knots.clear();
   const double inf = std::numeric_limits<double>::infinity();
 
