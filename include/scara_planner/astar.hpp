@@ -119,10 +119,7 @@ class SearchWorkspace {
     double g;
     CellIndex cell;
   };
-  // Encodings of the first implementation's state array, kept for source compatibility; the
-  // state is now one byte per cell, read through closed() and parent().
-  static constexpr std::int32_t kUnseen = -1;
-  static constexpr std::int32_t kClosed = -2;
+  /// What parent() returns for the start cell, which has no parent.
   static constexpr std::uint8_t kNoParent = 8;
 
   /// Makes room for a grid of n cells (no-op if already large enough). kCapacityExceeded when
