@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "scara_planner/cell_mode.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"

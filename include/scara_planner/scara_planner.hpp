@@ -7,6 +7,7 @@
 #include "scara_planner/kinematics.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/grid.hpp"
+#include "scara_planner/cell_mode.hpp"
 #include "scara_planner/obstacle_map.hpp"
 #include "scara_planner/astar.hpp"
 #include "scara_planner/jump_point.hpp"
@@ -15,3 +16,18 @@
 #include "scara_planner/clearance.hpp"
 #include "scara_planner/shortcut.hpp"
 #include "scara_planner/trajectory.hpp"
+
+/// \mainpage scara_planner API reference
+///
+/// Collision-free joint-space planning for two-link SCARA arms among circular obstacles: a
+/// header-only C++17 core (Eigen only; no ROS, no exceptions, no clocks, fixed-size storage for
+/// firmware). Include `scara_planner/scara_planner.hpp` for all of it. The data flow, one header
+/// per layer: `types.hpp` and `kinematics.hpp` (the arm) -> `collision.hpp` (exact checks) ->
+/// `grid.hpp` and `obstacle_map.hpp` (the C-space) -> `astar.hpp` and `jump_point.hpp` (search)
+/// -> `path.hpp` and `planner.hpp` (the facade) -> `shortcut.hpp` and `trajectory.hpp` (a short,
+/// smooth, timed trajectory). Expected failures are a `scara_planner::Status`; the README and
+/// doc/design.md of the repository describe the layers, doc/conventions.md the units and cell
+/// numbering.
+
+/// The core: everything a user calls. `scara_planner::detail` holds implementation only.
+namespace scara_planner {}

@@ -18,21 +18,12 @@
 #include <cmath>
 #include <limits>
 
+#include "scara_planner/cell_mode.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/trig.hpp"
 #include "scara_planner/grid.hpp"
 
 namespace scara_planner {
-
-/// How a cell is judged: kConservative blocks a cell when any configuration in the closed cell
-/// collides (every straight move between adjacent free centres is then collision-free);
-/// kCenter blocks it when its centre collides (moves are then checked one by one).
-enum class CellMode : std::uint8_t { kConservative, kCenter };
-
-constexpr const char* toString(CellMode m) { return m == CellMode::kConservative ? "conservative" : "center"; }
-
-/// Which link blocks a cell; used to attribute cells (pictures, diagnostics).
-enum LinkMask : std::uint8_t { kUpperArm = 1, kForearm = 2, kBothLinks = 3 };
 
 namespace detail {
 
