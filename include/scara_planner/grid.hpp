@@ -14,8 +14,10 @@ namespace scara_planner {
 
 using CellIndex = std::uint32_t;            ///< internal flat index, column-major
 using CellId = std::uint32_t;               ///< user-facing id, 1-based, row-major
+/// No cell: what searches and paths report where a cell index is undefined.
 constexpr CellIndex kNoCell = 0xFFFFFFFFu;
 
+/// A grid cell by column (along q1) and row (along q2), both 0-based.
 struct Cell {
   int col = 0;  ///< along q1
   int row = 0;  ///< along q2
@@ -23,8 +25,10 @@ struct Cell {
 
 /// What a grid is made from: the joint ranges (radians) and the step of each joint (radians).
 struct GridSpec {
+  /// Closed range of q1 [0] and q2 [1], radians.
   std::array<JointRange, 2> range{JointRange{degToRad(-120.0), degToRad(120.0)},
                                   JointRange{degToRad(-120.0), degToRad(120.0)}};
+  /// Step of q1 [0] and q2 [1], radians; must divide its range.
   std::array<double, 2> step{degToRad(6.0), degToRad(6.0)};
 
   /// Same range as the robot's joint limits, one step for both joints.
@@ -57,6 +61,9 @@ inline std::uint32_t divideBy(std::uint32_t n, std::uint32_t d, std::uint64_t in
 
 }  // namespace detail
 
+/// The joint-space grid built from a GridSpec: cols x rows cells, the conversions between
+/// cells, flat indices (column-major, internal) and ids (1-based, row-major, what users see),
+/// and cell centres and edges. Layout and numbering: doc/conventions.md.
 class GridGeometry {
  public:
   /// Builds the geometry. Fails with kInvalidGrid when a step is non-finite or non-positive,
@@ -84,32 +91,46 @@ class GridGeometry {
     return Status::kOk;
   }
 
+  /// Cells along q1.
   int cols() const { return n_[0]; }
+  /// Cells along q2.
   int rows() const { return n_[1]; }
+  /// Cells along joint 0 (q1, cols()) or joint 1 (q2, rows()).
   int count(int joint) const { return n_[joint]; }
+  /// cols() x rows().
   std::size_t cellCount() const { return static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]); }
+  /// Cell width of a joint, radians (its range divided exactly by the cell count).
   double step(int joint) const { return step_[joint]; }
+  /// Lower limit of a joint's range, radians.
   double lower(int joint) const { return lower_[joint]; }
+  /// Upper limit of a joint's range, radians.
   double upper(int joint) const { return lower_[joint] + n_[joint] * step_[joint]; }
 
   /// Lower edge of column/row i of a joint (i in [0, n]).
   double edge(int joint, int i) const { return lower_[joint] + i * step_[joint]; }
+  /// Centre of column/row i of a joint, radians.
   double centre(int joint, int i) const { return lower_[joint] + (i + 0.5) * step_[joint]; }
 
+  /// True when c lies inside the grid.
   bool contains(const Cell& c) const { return c.col >= 0 && c.col < n_[0] && c.row >= 0 && c.row < n_[1]; }
 
+  /// Flat index of c (column-major: col * rows() + row), the index of the C-space bits and the
+  /// search arrays.
   CellIndex index(const Cell& c) const {
     return static_cast<CellIndex>(c.col) * static_cast<CellIndex>(n_[1]) + static_cast<CellIndex>(c.row);
   }
+  /// The cell of flat index i (i < cellCount()).
   Cell cell(CellIndex i) const {
     Cell c;
     c.col = static_cast<int>(detail::divideBy(i, static_cast<std::uint32_t>(n_[1]), rows_inverse_));
     c.row = static_cast<int>(i - static_cast<CellIndex>(c.col) * static_cast<CellIndex>(n_[1]));
     return c;
   }
+  /// User-facing id of c: row * cols() + col + 1.
   CellId id(const Cell& c) const {
     return static_cast<CellId>(c.row) * static_cast<CellId>(n_[0]) + static_cast<CellId>(c.col) + 1u;
   }
+  /// User-facing id of flat index i.
   CellId idOfIndex(CellIndex i) const { return id(cell(i)); }
   /// kNoCell-safe: returns false for ids outside [1, cellCount()].
   bool cellOfId(CellId id, Cell* out) const {
@@ -120,6 +141,7 @@ class GridGeometry {
     return true;
   }
 
+  /// Joint angles of the centre of c, radians.
   JointVector centre(const Cell& c) const { return JointVector(centre(0, c.col), centre(1, c.row)); }
 
   /// Column (joint 0) or row (joint 1) holding q, with the upper limit in the last cell.

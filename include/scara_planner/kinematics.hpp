@@ -9,17 +9,25 @@
 
 namespace scara_planner {
 
+/// Where the arm's joints are for one configuration (forwardKinematics).
 struct ArmPose {
   Point2 elbow;  ///< end of the upper arm, metres
   Point2 tip;    ///< end of the forearm (tool axis), metres
 };
 
-enum class Elbow : std::uint8_t { kLeft, kRight };
+/// Handedness of the arm (doc/conventions.md): left is q2 < 0, right is q2 > 0.
+enum class Elbow : std::uint8_t {
+  kLeft,  ///< q2 < 0
+  kRight  ///< q2 > 0 (and q2 = 0)
+};
 
+/// "left" or "right", as the CLI, the scenario files and the ROS service spell it.
 constexpr const char* toString(Elbow e) { return e == Elbow::kLeft ? "left" : "right"; }
 
+/// The handedness of configuration q (q2 = 0 counts as right).
 inline Elbow elbowOf(const JointVector& q) { return q.y() < 0.0 ? Elbow::kLeft : Elbow::kRight; }
 
+/// Elbow and tool-tip positions of configuration q (radians), metres in the base frame.
 inline ArmPose forwardKinematics(const Robot& robot, const JointVector& q) {
   const double l1 = robot.link_length[0];
   const double l2 = robot.link_length[1];
@@ -30,18 +38,20 @@ inline ArmPose forwardKinematics(const Robot& robot, const JointVector& q) {
   return pose;
 }
 
+/// One inverse-kinematics solution of a tool-tip position.
 struct IkSolution {
-  JointVector q{0.0, 0.0};
-  Elbow elbow = Elbow::kRight;
+  JointVector q{0.0, 0.0};      ///< joint angles, radians
+  Elbow elbow = Elbow::kRight;  ///< its handedness
   bool within_limits = false;  ///< q (wrapped into the joint ranges when possible) inside limits
 };
 
 /// Up to two solutions; count is 0 when the point is outside the annulus of reach, 1 at the
 /// boundary (q2 = 0 or pi) and 2 otherwise (index 0 is left-handed, index 1 right-handed).
 struct IkResult {
+  /// kOk; kGoalUnreachable outside the annulus of reach; kInvalidArgument for a non-finite tip.
   Status status = Status::kGoalUnreachable;
-  int count = 0;
-  IkSolution solutions[2];
+  int count = 0;           ///< solutions found: 0, 1 or 2
+  IkSolution solutions[2];  ///< the first `count` are valid
 };
 
 namespace detail {

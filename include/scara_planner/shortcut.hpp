@@ -18,6 +18,7 @@
 
 namespace scara_planner {
 
+/// Options of shortenPath; validate() says whether a set is usable.
 struct ShortcutOptions {
   /// Metres beyond the map's clearance that every new segment keeps from every circle. It
   /// leaves room for the corner blends of the trajectory layer (a blend cuts into the corner);
@@ -40,6 +41,9 @@ struct ShortcutOptions {
   int max_cut_rounds = 1;
 };
 
+/// kOk, or kInvalidArgument for a negative, non-finite or too large clearance, a tolerance
+/// outside (0, 1], a negative pass or round count, fewer than 2 points, or a negative gain or
+/// non-positive slide resolution.
 [[nodiscard]] inline Status validate(const ShortcutOptions& o) {
   if (!isFinite(o.extra_clearance) || o.extra_clearance < 0.0 || o.extra_clearance > kMaxCoordinate ||
       !isFinite(o.check_tolerance) || !(o.check_tolerance > 0.0) || o.check_tolerance > 1.0)
@@ -50,13 +54,14 @@ struct ShortcutOptions {
   return Status::kOk;
 }
 
+/// What shortenPath did.
 struct ShortcutStats {
   std::size_t checks = 0;        ///< certified motion checks made
   int passes = 0;                ///< refinement passes run
   double input_length = 0.0;     ///< radians
   double output_length = 0.0;    ///< radians
-  std::size_t input_points = 0;
-  std::size_t output_points = 0;
+  std::size_t input_points = 0;  ///< points of the input polyline
+  std::size_t output_points = 0;  ///< points of the result
   bool budget_exhausted = false;  ///< max_checks ran out (the result is still valid)
 };
 

@@ -13,15 +13,16 @@
 
 namespace scara_planner {
 
+/// Result of every fallible call of the core; converts to text with toString() and toKey().
 enum class Status : std::uint8_t {
-  kOk = 0,
+  kOk = 0,                ///< success
   kInvalidRobot,          ///< link lengths/radii or joint limits non-finite, negative or empty
   kInvalidGrid,           ///< step non-finite, non-positive, not dividing the range, or too many cells
   kInvalidObstacle,       ///< circle with a non-finite centre or a negative/non-finite radius
   kInvalidArgument,       ///< a non-finite configuration or option, or a stale obstacle handle
   kNotConfigured,         ///< a planning call before a successful configure()
-  kStartOutOfLimits,
-  kGoalOutOfLimits,
+  kStartOutOfLimits,      ///< the start configuration is outside the joint limits
+  kGoalOutOfLimits,       ///< the goal configuration is outside the joint limits
   kStartInCollision,      ///< the exact start configuration collides
   kGoalInCollision,       ///< the exact goal configuration collides
   kStartCellBlocked,      ///< start is free but its cell (or the join to its centre) is not

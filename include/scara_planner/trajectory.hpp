@@ -43,6 +43,7 @@ struct JointLimits {
   return Status::kOk;
 }
 
+/// Shape of a PathPiece.
 enum class PieceKind : std::uint8_t { kLine, kArc };
 
 namespace detail {
@@ -53,19 +54,24 @@ struct TimingStep;
 /// Line: from `a` to `b`. Arc: centre, radius, start angle and signed sweep; a and b are its
 /// tangent points (the arc starts and ends on them up to rounding).
 struct PathPiece {
-  PieceKind kind = PieceKind::kLine;
+  PieceKind kind = PieceKind::kLine;  ///< line or arc
   double s0 = 0.0;      ///< path parameter at the start of the piece
   double length = 0.0;  ///< radians of joint-space arc length, > 0
+  /// Line: start point; arc: first tangent point (radians, joint space).
   JointVector a{0.0, 0.0};
+  /// Line: end point; arc: second tangent point.
   JointVector b{0.0, 0.0};
+  /// Arc only: centre (radians, joint space).
   JointVector centre{0.0, 0.0};
+  /// Arc only: radius (radians, joint space).
   double radius = 0.0;
+  /// Arc only: angle of the start point seen from the centre, radians.
   double angle0 = 0.0;
   double sweep = 0.0;  ///< signed, radians; |sweep| * radius == length
   /// Box holding the piece (line: its end points; arc: its corner triangle). Positions are
   /// clamped into it, so rounding can never carry a point past a joint limit the piece touches.
   JointVector box_lo{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  JointVector box_hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  JointVector box_hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};  ///< upper corner of that box
 
   /// q at sigma; exact at both ends of a line (interpolation weights 0 and 1).
   JointVector position(double sigma) const {
@@ -111,14 +117,20 @@ struct PathPiece {
 template <std::size_t MaxPieces = 0>
 class BlendedPath {
  public:
+  /// The pieces' storage: growable when MaxPieces is 0, static otherwise.
   using Pieces = Buffer<PathPiece, MaxPieces>;
 
+  /// The pieces, in order of s.
   const Pieces& pieces() const { return pieces_; }
+  /// Number of pieces (0 for a path that is one point).
   std::size_t size() const { return pieces_.size(); }
+  /// Piece i (i < size()).
   const PathPiece& operator[](std::size_t i) const { return pieces_[i]; }
   /// Total length (radians); 0 for a path that is one point.
   double length() const { return pieces_.empty() ? 0.0 : pieces_.back().s0 + pieces_.back().length; }
+  /// The exact start configuration (radians).
   const JointVector& start() const { return start_; }
+  /// The exact goal configuration (radians).
   const JointVector& goal() const { return goal_; }
 
   /// Index of the piece holding s (the last piece for s >= length()).
@@ -153,11 +165,13 @@ class BlendedPath {
   }
 
   // Building (used by blendPath).
+  /// Empties the path and sets its end points; a building step of blendPath and linearPath.
   void clear(const JointVector& start, const JointVector& goal) {
     pieces_.clear();
     start_ = start;
     goal_ = goal;
   }
+  /// Appends p after the last piece (setting p.s0); false when fixed storage is full.
   [[nodiscard]] bool append(PathPiece p) {
     p.s0 = length();
     return pieces_.pushBack(p);
@@ -169,6 +183,7 @@ class BlendedPath {
   JointVector goal_{0.0, 0.0};
 };
 
+/// Options of blendPath; validate() says whether a set is usable.
 struct BlendOptions {
   /// Radians: largest distance of a blend arc from its corner (and so from the shortened path).
   double max_deviation = degToRad(10.0);
@@ -185,6 +200,8 @@ struct BlendOptions {
   double straight_angle = 1e-9;
 };
 
+/// kOk, or kInvalidArgument for a negative or non-finite deviation, margin or angle, a share
+/// outside [0, 0.5], fewer than one chord or a negative shrink count.
 [[nodiscard]] inline Status validate(const BlendOptions& o) {
   if (!isFinite(o.max_deviation) || o.max_deviation < 0.0) return Status::kInvalidArgument;
   if (!isFinite(o.segment_share) || o.segment_share < 0.0 || o.segment_share > 0.5) return Status::kInvalidArgument;
@@ -194,6 +211,7 @@ struct BlendOptions {
   return Status::kOk;
 }
 
+/// What blendPath did with the corners of its polyline.
 struct BlendStats {
   std::size_t corners = 0;        ///< interior corners of the input polyline
   std::size_t blended = 0;        ///< corners replaced by a certified arc
@@ -225,12 +243,14 @@ bool pieceFree(const Checker& checker, const PathPiece& piece, const BlendOption
 template <typename Points, std::size_t MaxPieces>
 [[nodiscard]] Status linearPath(const Points& points, BlendedPath<MaxPieces>* out);
 
+/// Options of timeParameterize.
 struct TimingOptions {
   /// Radians of turn per timing step on arcs: the bounds on q', q'' are taken over each step,
   /// so smaller steps are closer to time-optimal and cost more knots.
   double arc_step = 0.01;
 };
 
+/// kOk, or kInvalidArgument when arc_step is not in (0, 1].
 [[nodiscard]] inline Status validate(const TimingOptions& o) {
   if (!isFinite(o.arc_step) || !(o.arc_step > 0.0) || o.arc_step > 1.0) return Status::kInvalidArgument;
   return Status::kOk;
@@ -242,26 +262,36 @@ struct TrajectoryKnot {
   double s = 0.0;      ///< path parameter, radians
   double sd = 0.0;     ///< ds/dt, rad/s (>= 0)
   double sdd = 0.0;    ///< d2s/dt2 until the next knot, rad/s^2
-  std::uint32_t piece = 0;
+  std::uint32_t piece = 0;  ///< index of the path piece this knot lies on
 };
 
 /// Joint state at one instant (radians, rad/s, rad/s^2, seconds).
 struct TrajectoryState {
-  double t = 0.0;
-  JointVector q{0.0, 0.0};
-  JointVector qd{0.0, 0.0};
-  JointVector qdd{0.0, 0.0};
+  double t = 0.0;  ///< seconds from the start
+  JointVector q{0.0, 0.0};  ///< joint angles, radians
+  JointVector qd{0.0, 0.0};  ///< joint velocities, rad/s
+  JointVector qdd{0.0, 0.0};  ///< joint accelerations, rad/s^2
 };
 
 template <std::size_t MaxPieces = 0, std::size_t MaxKnots = 0>
+/// A rest-to-rest trajectory: a BlendedPath and a time law s(t) along it, piecewise constant
+/// in d2s/dt2 between knots, within per-joint velocity and acceleration limits at every
+/// instant. Made only by timeParameterize; read with evaluate(), evaluateForward() or the
+/// sampling functions below.
 class Trajectory {
  public:
+  /// The path type (storage as MaxPieces).
   using Path = BlendedPath<MaxPieces>;
+  /// The knots' storage: growable when MaxKnots is 0, static otherwise.
   using Knots = Buffer<TrajectoryKnot, MaxKnots>;
 
+  /// The path the trajectory follows.
   const Path& path() const { return path_; }
+  /// The knots of the time law, in order of t.
   const Knots& knots() const { return knots_; }
+  /// The limits it was timed under.
   const JointLimits& limits() const { return limits_; }
+  /// Total time, seconds (0 before timeParameterize).
   double duration() const { return knots_.empty() ? 0.0 : knots_.back().t; }
 
   /// State at time t (clamped to [0, duration()]). Accelerations are right limits at knots,
@@ -327,7 +357,7 @@ std::size_t sampleCount(const Trajectory<MaxPieces, MaxKnots>& trajectory, doubl
 struct ElbowFlip {
   double s = 0.0;  ///< path parameter, radians
   double t = 0.0;  ///< seconds from the start
-  JointVector q{0.0, 0.0};
+  JointVector q{0.0, 0.0};  ///< configuration at the crossing, radians
   bool to_right = true;  ///< q2 goes from < 0 (left) to > 0 (right)
 };
 

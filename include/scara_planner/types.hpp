@@ -15,10 +15,14 @@ namespace scara_planner {
 using JointVector = Eigen::Vector2d;  ///< (q1, q2) in radians
 using Point2 = Eigen::Vector2d;       ///< (x, y) in metres, robot base frame
 
+/// pi, to double precision.
 constexpr double kPi = 3.14159265358979323846;
+/// 2 pi, one full turn.
 constexpr double kTwoPi = 2.0 * kPi;
 
+/// Degrees to radians.
 constexpr double degToRad(double deg) { return deg * (kPi / 180.0); }
+/// Radians to degrees.
 constexpr double radToDeg(double rad) { return rad * (180.0 / kPi); }
 
 /// Documented input limits (checked, never an allocation failure).
@@ -31,9 +35,11 @@ constexpr double kMaxJointRange = kTwoPi * (1.0 + 1e-12);
 
 /// Closed interval of one joint, radians; lower < upper, width at most 2*pi.
 struct JointRange {
-  double lower = 0.0;
-  double upper = 0.0;
+  double lower = 0.0;  ///< radians
+  double upper = 0.0;  ///< radians, > lower
+  /// upper - lower, radians.
   double width() const { return upper - lower; }
+  /// True when lower <= q <= upper (closed interval).
   bool contains(double q) const { return q >= lower && q <= upper; }
 };
 
@@ -41,24 +47,30 @@ struct JointRange {
 /// inflated by link_radius[k]. q1 is the upper arm's angle from +X, q2 the forearm's angle
 /// relative to the upper arm; both are limited to `limits`.
 struct Robot {
+  /// Segment lengths of the upper arm [0] and the forearm [1], metres; each in (0, kMaxCoordinate].
   std::array<double, 2> link_length{0.35, 0.25};
+  /// Capsule radius of each link, metres; each in [0, kMaxCoordinate].
   std::array<double, 2> link_radius{0.0, 0.0};
+  /// Limits of q1 [0] and q2 [1], radians; each range at most kMaxJointRange wide.
   std::array<JointRange, 2> limits{JointRange{degToRad(-120.0), degToRad(120.0)},
                                    JointRange{degToRad(-120.0), degToRad(120.0)}};
 
+  /// True when both joints of q lie within `limits`.
   bool withinLimits(const JointVector& q) const {
     return limits[0].contains(q.x()) && limits[1].contains(q.y());
   }
+  /// Largest distance of the tool tip from the base (link lengths summed), metres.
   double reach() const { return link_length[0] + link_length[1]; }
 };
 
 /// Circular obstacle in the XY plane of the robot base (a vertical cylinder seen from above).
 struct CircleObstacle {
-  double x = 0.0;
-  double y = 0.0;
-  double radius = 0.0;
+  double x = 0.0;  ///< metres, centre
+  double y = 0.0;  ///< metres, centre
+  double radius = 0.0;  ///< metres, >= 0
 };
 
+/// std::isfinite, one spelling for the whole core.
 inline bool isFinite(double v) { return std::isfinite(v); }
 
 /// kOk, or kInvalidRobot naming nothing (callers name the field from their own input).
@@ -75,6 +87,8 @@ inline bool isFinite(double v) { return std::isfinite(v); }
   return Status::kOk;
 }
 
+/// kOk, or kInvalidObstacle for a non-finite centre or radius, a negative radius, or a
+/// coordinate or radius beyond kMaxCoordinate.
 [[nodiscard]] inline Status validate(const CircleObstacle& c) {
   if (!isFinite(c.x) || !isFinite(c.y) || !isFinite(c.radius)) return Status::kInvalidObstacle;
   if (c.radius < 0.0) return Status::kInvalidObstacle;
