@@ -23,16 +23,17 @@ namespace scara_planner {
 /// Costs of the three kinds of move. Requires max(along_q1, along_q2) <= diagonal <=
 /// along_q1 + along_q2 (true for joint distance and for motion time).
 struct MoveCosts {
-  double along_q1 = 1.0;
-  double along_q2 = 1.0;
-  double diagonal = 1.4142135623730951;
+  double along_q1 = 1.0;  ///< cost of one step along q1
+  double along_q2 = 1.0;  ///< cost of one step along q2
+  double diagonal = 1.4142135623730951;  ///< cost of one diagonal step
 };
 
 /// A caller's predicate polled during the search; returning true ends it with kStopped. The
 /// core has no clocks: wall-clock timeouts are the caller's predicate.
 struct StopPredicate {
-  bool (*fn)(void* ctx) = nullptr;
-  void* ctx = nullptr;
+  bool (*fn)(void* ctx) = nullptr;  ///< called with ctx; nullptr: never stop
+  void* ctx = nullptr;  ///< the caller's state, passed to fn
+  /// True when the search should end now.
   bool operator()() const { return fn != nullptr && fn(ctx); }
 };
 
@@ -44,12 +45,14 @@ enum class SearchAlgorithm : std::uint8_t {
   kJumpPoint,  ///< A* over jump points only; kInvalidArgument where it does not apply
 };
 
+/// "auto", "astar" or "jump_point", as the CLI, the scenario files and the ROS parameter spell it.
 constexpr const char* toString(SearchAlgorithm a) {
   return a == SearchAlgorithm::kAuto ? "auto" : a == SearchAlgorithm::kAStar ? "astar" : "jump_point";
 }
 
+/// How a search runs: which algorithm, the corner rule, the budget and the stop polling.
 struct SearchOptions {
-  SearchAlgorithm algorithm = SearchAlgorithm::kAuto;
+  SearchAlgorithm algorithm = SearchAlgorithm::kAuto;  ///< which search (SearchAlgorithm)
   bool corner_cutting = true;        ///< false: a diagonal move needs both side cells free
   /// 0: unlimited; else the search ends with kBudgetExhausted after this many expansions (with
   /// jump points an expansion is a jump point, each of which may scan many cells).
@@ -57,8 +60,9 @@ struct SearchOptions {
   std::uint32_t stop_check_interval = 1024;  ///< expansions between stop-predicate polls
 };
 
+/// What a search returns besides the path it leaves in the workspace (extractPath reads it).
 struct SearchResult {
-  Status status = Status::kNoPath;
+  Status status = Status::kNoPath;  ///< kOk, kNoPath, kBudgetExhausted, kStopped, kInvalidArgument or kCapacityExceeded
   double cost = std::numeric_limits<double>::infinity();  ///< goal's g when found
   std::size_t expanded = 0;   ///< cells taken from the open list
   std::size_t reached = 0;    ///< cells closed; on kNoPath the size of the start's component
@@ -68,6 +72,7 @@ struct SearchResult {
 
 /// No-op move check: in conservative mode every move between free cells is safe.
 struct AnyMoveAllowed {
+  /// Always true.
   bool operator()(CellIndex, CellIndex) const { return true; }
 };
 
@@ -112,12 +117,16 @@ constexpr std::size_t guardedCapacity(std::size_t max_cells) {
 }  // namespace detail
 
 template <std::size_t MaxCells = 0>
+/// The memory a search works in, owned by the caller and sized once (reserve(),
+/// reserveJumpPoint()): with MaxCells > 0 it is static and a search never allocates. After a
+/// search it holds each reached cell's cost and parent, which extractPath reads.
 class SearchWorkspace {
  public:
+  /// One open-list entry: a cell with its f = g + h and g.
   struct HeapEntry {
-    double f;
-    double g;
-    CellIndex cell;
+    double f;  ///< g + heuristic
+    double g;  ///< cost from the start
+    CellIndex cell;  ///< the cell's flat index
   };
   /// What parent() returns for the start cell, which has no parent.
   static constexpr std::uint8_t kNoParent = 8;
@@ -150,6 +159,7 @@ class SearchWorkspace {
   /// Parent direction of a closed or open cell (0..7), or kNoParent for the start. After jump
   /// point search the parent lies one or more cells away in that direction.
   std::uint8_t parent(CellIndex c) const { return static_cast<std::uint8_t>(state_.data()[c] & kParentMask); }
+  /// True when c was closed (expanded) by the last search.
   bool closed(CellIndex c) const { return (state_.data()[c] & kClosedBit) != 0; }
   /// After jump point search: how many cells back, in the parent direction, the parent of an
   /// open or closed cell with a parent lies.
@@ -177,9 +187,11 @@ class SearchWorkspace {
   }
 
   template <std::size_t M, typename Blocked, typename MoveCheck>
+  /// Fills the workspace (friend: reads and writes its private state).
   friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
                             const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);
   template <std::size_t M>
+  /// Fills the workspace (friend: reads and writes its private state).
   friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
                                       const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
                                       const SearchOptions&, const StopPredicate&, SearchWorkspace<M>*);

@@ -21,8 +21,10 @@ namespace scara_planner {
 template <typename Map>
 class MapCollisionChecker {
  public:
+  /// A view of `map`, which must outlive it.
   explicit MapCollisionChecker(const Map& map) : map_(&map) {}
 
+  /// The map's robot.
   const Robot& robot() const { return map_->robot(); }
   /// The clearance the map was built with, metres.
   double clearance() const { return map_->options().clearance; }
@@ -52,6 +54,7 @@ class MapCollisionChecker {
 };
 
 template <typename Map>
+/// MapCollisionChecker of `map` with the map type deduced.
 MapCollisionChecker<Map> makeCollisionChecker(const Map& map) {
   return MapCollisionChecker<Map>(map);
 }
@@ -60,10 +63,10 @@ MapCollisionChecker<Map> makeCollisionChecker(const Map& map) {
 /// forEachCircle (the obstacle's index for maps filled by assign/setObstacles).
 struct ClearanceWitness {
   double value = std::numeric_limits<double>::infinity();  ///< metres; +inf without circles
-  JointVector q{0.0, 0.0};
+  JointVector q{0.0, 0.0};  ///< where: the configuration, radians
   double s = 0.0;  ///< curve parameter (joint-space arc length, radians)
-  std::uint32_t circle = 0;
-  int link = 0;
+  std::uint32_t circle = 0;  ///< which circle (see above)
+  int link = 0;  ///< which link (see above)
 };
 
 /// Actual clearance of one configuration: min over circles and links of (centre-to-link
@@ -86,15 +89,17 @@ ClearanceWitness configurationClearance(const Checker& checker, const JointVecto
   return w;
 }
 
+/// Accuracy and work budget of minimumClearance.
 struct ClearanceOptions {
   double tolerance = 1e-7;              ///< metres between the reported value and the lower bound
   std::size_t max_evaluations = 400000;  ///< configurations evaluated before giving up exactness
 };
 
+/// What minimumClearance found: the smallest clearance seen and a proven lower bound.
 struct ClearanceResult {
   ClearanceWitness min;  ///< smallest clearance found (an upper bound on the true minimum)
   double lower_bound = std::numeric_limits<double>::infinity();  ///< proven: true minimum >= this
-  std::size_t evaluations = 0;
+  std::size_t evaluations = 0;  ///< configurations evaluated
   bool exact = true;  ///< false when max_evaluations ran out (lower_bound is still proven)
 };
 
@@ -166,10 +171,13 @@ ClearanceResult minimumClearance(const Checker& checker, const Curve& curve,
 template <typename Points>
 class PolylineCurve {
  public:
+  /// The curve of `pts`, which must outlive it.
   explicit PolylineCurve(const Points& pts) : pts_(&pts) {
     for (std::size_t i = 1; i < pts.size(); ++i) length_ += (pts[i] - pts[i - 1]).norm();
   }
+  /// Total joint-space length, radians.
   double length() const { return length_; }
+  /// The point at arc length s, clamped to [0, length()].
   JointVector position(double s) const {
     const Points& p = *pts_;
     if (p.size() == 1 || !(s > 0.0)) return p[0];

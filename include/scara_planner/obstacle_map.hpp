@@ -21,17 +21,22 @@
 
 namespace scara_planner {
 
+/// Handle of a circle in an ObstacleMap, stable until the circle is removed.
 using ObstacleId = std::uint32_t;
+/// No circle: what lookups report when no circle applies.
 constexpr ObstacleId kNoObstacle = 0xFFFFFFFFu;
 
+/// How the C-space is built: the cell rule, the clearance and the rounding allowance.
 struct CSpaceOptions {
-  CellMode mode = CellMode::kConservative;
+  CellMode mode = CellMode::kConservative;  ///< cell rule (cell_mode.hpp)
   double clearance = 0.0;     ///< metres every link keeps from every circle, >= 0
   /// Metres added to every collision distance while rasterising, so that rounding can never
   /// free a colliding cell; it may block a cell whose closest configuration is this close.
   double tolerance = 1e-10;
 };
 
+/// kOk, or kInvalidArgument for a negative, non-finite or too large clearance, or a tolerance
+/// outside [0, 1e-6].
 [[nodiscard]] inline Status validate(const CSpaceOptions& o) {
   if (!isFinite(o.clearance) || o.clearance < 0.0 || o.clearance > kMaxCoordinate) return Status::kInvalidArgument;
   if (!isFinite(o.tolerance) || o.tolerance < 0.0 || o.tolerance > 1e-6) return Status::kInvalidArgument;
@@ -39,6 +44,11 @@ struct CSpaceOptions {
 }
 
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
+/// The C-space of one robot on one grid: one bit per cell, set when the cell is blocked by some
+/// circle (by the rule of CSpaceOptions::mode), each circle rasterised in closed form one q1
+/// column at a time. add / move / remove re-rasterise only the columns a circle touches;
+/// with setDeferred(true) columns are only marked pending and rasterised on demand. Fixed-size
+/// (no heap) when MaxCells and MaxObstacles are > 0.
 class ObstacleMap {
   static constexpr std::size_t kWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
   // (cols + 2)(rows + 2) <= 3 MaxCells + 6 for any grid of at most MaxCells cells.
@@ -90,9 +100,13 @@ class ObstacleMap {
     return Status::kOk;
   }
 
+  /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// The robot it was configured for.
   const Robot& robot() const { return robot_; }
+  /// The grid it was configured for.
   const GridGeometry& grid() const { return grid_; }
+  /// The C-space options it was configured with.
   const CSpaceOptions& options() const { return options_; }
 
   /// Adds a circle; *id (optional) receives its handle. kInvalidObstacle, kCapacityExceeded.
@@ -176,6 +190,7 @@ class ObstacleMap {
     return Status::kOk;
   }
 
+  /// Removes every circle; the map stays configured, every cell free.
   void clear() {
     slots_.clear();
     free_slots_.clear();
@@ -184,6 +199,7 @@ class ObstacleMap {
     clearBitmaps();
   }
 
+  /// Circles held.
   std::size_t obstacleCount() const { return active_count_; }
   /// Visits every active circle as f(ObstacleId, const CircleObstacle&).
   template <typename F>
@@ -192,11 +208,14 @@ class ObstacleMap {
       if (slots_[i].active) f(static_cast<ObstacleId>(i), slots_[i].circle);
   }
 
+  /// True when flat index i is blocked (a pending column reads blocked).
   bool blocked(CellIndex i) const {
     fence();
     return (bits_.data()[i >> 6] >> (i & 63u)) & 1u;
   }
+  /// True when cell c is blocked (a pending column reads blocked).
   bool blocked(const Cell& c) const { return blocked(grid_.index(c)); }
+  /// The blocked bits, bit col * rows + row of word (that / 64); pending columns read blocked.
   const std::uint64_t* bits() const {
     fence();
     return bits_.data();
@@ -215,6 +234,7 @@ class ObstacleMap {
     fence();
     return bands_.data();
   }
+  /// Blocked cells (pending columns counted as blocked).
   std::size_t blockedCount() const {
     fence();
     std::size_t n = 0;
@@ -240,8 +260,11 @@ class ObstacleMap {
     deferred_ = on;
     if (!on) rasterizeAll();
   }
+  /// True while rasterisation is deferred (setDeferred).
   bool deferred() const { return deferred_; }
+  /// Columns marked pending and not yet rasterised.
   std::size_t pendingColumns() const { return pending_count_; }
+  /// True when column col is pending.
   bool pending(int col) const { return testColumn(pending_, col); }
   /// The highest pending column <= col, or -1 if there is none.
   int pendingAtOrBelow(int col) const {
@@ -290,6 +313,7 @@ class ObstacleMap {
     }
     if (changed) ++revision_;
   }
+  /// rasterize() of every column: afterwards no column is pending.
   void rasterizeAll() {
     if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);
   }

@@ -14,9 +14,12 @@ namespace scara_planner {
 /// Capacity helper: a path over at most MaxCells cells has at most MaxCells + 2 waypoints.
 constexpr std::size_t waypointCapacity(std::size_t max_cells) { return max_cells == 0 ? 0 : max_cells + 2; }
 
+/// The result of Planner::plan: the joint waypoints from the exact start through the chosen
+/// cell centres to the exact goal, the cell ids, the costs and the search's counts. Fixed-size
+/// (no heap) when MaxCells > 0.
 template <std::size_t MaxCells = 0>
 struct PathResult {
-  Status status = Status::kNotConfigured;
+  Status status = Status::kNotConfigured;  ///< kOk or the reason there is no path
   Buffer<JointVector, waypointCapacity(MaxCells)> waypoints;  ///< radians, start ... goal
   Buffer<CellId, MaxCells> cell_ids;                          ///< start cell ... goal cell
   double cost = std::numeric_limits<double>::infinity();     ///< grid cost, centre to centre
@@ -27,9 +30,11 @@ struct PathResult {
   SearchAlgorithm algorithm = SearchAlgorithm::kAStar;  ///< the search that ran
   std::size_t reachable_cells = 0;  ///< on kNoPath: cells reachable from the start cell
   CellId start_cell = 0;            ///< 0 when not determined
-  CellId goal_cell = 0;
+  CellId goal_cell = 0;  ///< 0 when not determined
 
+  /// True when a path was found.
   bool ok() const { return status == Status::kOk; }
+  /// ok(): `if (path)` reads as "a path was found".
   explicit operator bool() const { return ok(); }
 };
 

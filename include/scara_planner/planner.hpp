@@ -13,20 +13,24 @@
 
 namespace scara_planner {
 
+/// What a grid path's cost measures (PlannerConfig::cost).
 enum class CostModel : std::uint8_t {
   kJointDistance,  ///< Euclidean joint-space length (radians)
   kMotionTime,     ///< max(|dq1| / v1, |dq2| / v2): both joints move at once (seconds)
 };
 
+/// "joint_distance" or "motion_time", as the CLI, the scenario files and the ROS parameter spell it.
 constexpr const char* toString(CostModel c) { return c == CostModel::kJointDistance ? "joint_distance" : "motion_time"; }
 
+/// Everything Planner::configure needs: the arm, the grid step, the C-space, search and cost
+/// options, and whether the C-space is deferred.
 struct PlannerConfig {
-  Robot robot;
+  Robot robot;  ///< the arm: link lengths and radii, joint limits (the grid spans them)
   /// Grid step per joint, radians; the grid spans the robot's joint limits.
   std::array<double, 2> step{degToRad(6.0), degToRad(6.0)};
-  CSpaceOptions cspace;
-  SearchOptions search;
-  CostModel cost = CostModel::kJointDistance;
+  CSpaceOptions cspace;  ///< cell rule, clearance and rounding allowance of the C-space
+  SearchOptions search;  ///< algorithm, corner rule, budget of the search
+  CostModel cost = CostModel::kJointDistance;  ///< what a path's cost measures
   /// Joint speed limits used by kMotionTime, rad/s (> 0).
   std::array<double, 2> max_velocity{degToRad(360.0), degToRad(540.0)};
   /// Rasterise lazily: obstacle changes only mark columns pending, and plan() rasterises the
@@ -38,10 +42,12 @@ struct PlannerConfig {
 /// Phases reported to PlanHooks::on_phase so that callers can time them (the core has no clock).
 enum class PlanPhase : std::uint8_t { kSearchBegin, kSearchEnd, kPathEnd };
 
+/// The caller's hooks into plan(): a stop predicate and a callback at each PlanPhase.
 struct PlanHooks {
-  StopPredicate stop;
-  void (*on_phase)(void* ctx, PlanPhase phase) = nullptr;
-  void* ctx = nullptr;
+  StopPredicate stop;  ///< polled during the search; true ends it with kStopped
+  void (*on_phase)(void* ctx, PlanPhase phase) = nullptr;  ///< called with ctx at each phase; nullptr: none
+  void* ctx = nullptr;  ///< the caller's state, passed to on_phase
+  /// Calls on_phase(ctx, p) when set.
   void phase(PlanPhase p) const {
     if (on_phase) on_phase(ctx, p);
   }
@@ -70,10 +76,14 @@ inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, i
 }  // namespace detail
 
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0>
+/// The facade that wires the layers: configure() once, then setObstacles() (or add / move /
+/// remove through obstacles()), then plan() from a start to a goal configuration. Owns the
+/// ObstacleMap and the SearchWorkspace; with MaxCells and MaxObstacles > 0 every buffer is
+/// static and planning never allocates.
 class Planner {
  public:
-  using Map = ObstacleMap<MaxCells, MaxObstacles>;
-  using Result = PathResult<MaxCells>;
+  using Map = ObstacleMap<MaxCells, MaxObstacles>;  ///< the obstacle map type
+  using Result = PathResult<MaxCells>;  ///< the path type plan() fills
 
   /// Validates and applies the configuration; removes all obstacles. kInvalidRobot,
   /// kInvalidGrid, kInvalidArgument (also: SearchAlgorithm::kJumpPoint where it does not
@@ -125,9 +135,13 @@ class Planner {
     return Status::kOk;
   }
 
+  /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// The configuration last applied.
   const PlannerConfig& config() const { return config_; }
+  /// The grid of that configuration.
   const GridGeometry& grid() const { return map_.grid(); }
+  /// The move costs of that configuration's cost model.
   const MoveCosts& moveCosts() const { return costs_; }
   /// The search plan() runs: kJumpPoint or kAStar (kAuto resolved at configure()).
   SearchAlgorithm searchAlgorithm() const { return use_jump_point_ ? SearchAlgorithm::kJumpPoint : SearchAlgorithm::kAStar; }
@@ -141,6 +155,7 @@ class Planner {
     map_.rasterizeAll();
     return map_;
   }
+  /// As obstacles() above, read-only (it rasterises too).
   const Map& obstacles() const {
     map_.rasterizeAll();
     return map_;
@@ -150,6 +165,7 @@ class Planner {
   /// or looks at what deferral left undone (pendingColumns(), columnsRasterized()), without
   /// rasterising anything first.
   const Map& obstacleMapAsIs() const { return map_; }
+  /// As obstacleMapAsIs() above, for changes (add / move / remove).
   Map& obstacleMapAsIs() { return map_; }
 
   /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping).
