@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6). Built only with -DSCARA_PLANNER_FUZZ=ON and clang; run them with
+# libFuzzer targets. Built only with -DSCARA_PLANNER_FUZZ=ON and clang; run them with
 # scripts/run_fuzz.sh. Both are instrumented with ASan + UBSan; the scenario reader's sources
 # are compiled here (not taken from scara_planner_tools) so that they carry coverage too.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

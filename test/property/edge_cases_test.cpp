@@ -1,4 +1,4 @@
-// Named numerical edge cases and input limits (issue 6, items 4 and 6), each checked against
+// Named numerical edge cases and input limits, each checked against
 // the independent reference (test/reference/reference.hpp) through property_support.hpp, plus the
 // regressions found by fuzzing and the property tests (see doc/reliability.md).
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // out so that they cost less than a general libm call (the C-space makes a few per column edge
 // and circle): the angles here are joint angles and directions, a few turns at
 // most, and no call needs errno, a rounding mode other than the default, or the handling of huge
-// arguments (those go to the library). A side effect: the cells no longer depend on which C
+// arguments (those go to the library). A side effect: the cells do not depend on which C
 // library (glibc, newlib, a vendor's) rounds the last bit, only on the compiler's arithmetic.
 //
 // Accuracy (test/core/trig_test.cpp checks it against long double on seeded random arguments
