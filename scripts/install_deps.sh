@@ -6,9 +6,11 @@ export DEBIAN_FRONTEND=noninteractive
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
-core=(build-essential cmake ninja-build pkg-config libeigen3-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev)
+# python3 and doxygen: the docs checks of ctest (test/docs).
+core=(build-essential cmake ninja-build pkg-config libeigen3-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev
+      python3 doxygen)
 # The example firmware, cross-built and run under QEMU by the core ctest (doc/firmware.md).
-core+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm python3)
+core+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-test-result
      python3-colcon-package-selection python3-colcon-parallel-executor python3-rostest rosbash
      python3-trajectory-msgs python3-visualization-msgs python3-sensor-msgs python3-nav-msgs

@@ -23,16 +23,17 @@ namespace scara_planner {
 /// Costs of the three kinds of move. Requires max(along_q1, along_q2) <= diagonal <=
 /// along_q1 + along_q2 (true for joint distance and for motion time).
 struct MoveCosts {
-  double along_q1 = 1.0;
-  double along_q2 = 1.0;
-  double diagonal = 1.4142135623730951;
+  double along_q1 = 1.0;  ///< cost of one step along q1
+  double along_q2 = 1.0;  ///< cost of one step along q2
+  double diagonal = 1.4142135623730951;  ///< cost of one diagonal step
 };
 
 /// A caller's predicate polled during the search; returning true ends it with kStopped. The
 /// core has no clocks: wall-clock timeouts are the caller's predicate.
 struct StopPredicate {
-  bool (*fn)(void* ctx) = nullptr;
-  void* ctx = nullptr;
+  bool (*fn)(void* ctx) = nullptr;  ///< called with ctx; nullptr: never stop
+  void* ctx = nullptr;  ///< the caller's state, passed to fn
+  /// True when the search should end now.
   bool operator()() const { return fn != nullptr && fn(ctx); }
 };
 
@@ -44,12 +45,14 @@ enum class SearchAlgorithm : std::uint8_t {
   kJumpPoint,  ///< A* over jump points only; kInvalidArgument where it does not apply
 };
 
+/// "auto", "astar" or "jump_point", as the CLI, the scenario files and the ROS parameter spell it.
 constexpr const char* toString(SearchAlgorithm a) {
   return a == SearchAlgorithm::kAuto ? "auto" : a == SearchAlgorithm::kAStar ? "astar" : "jump_point";
 }
 
+/// How a search runs: which algorithm, the corner rule, the budget and the stop polling.
 struct SearchOptions {
-  SearchAlgorithm algorithm = SearchAlgorithm::kAuto;
+  SearchAlgorithm algorithm = SearchAlgorithm::kAuto;  ///< which search (SearchAlgorithm)
   bool corner_cutting = true;        ///< false: a diagonal move needs both side cells free
   /// 0: unlimited; else the search ends with kBudgetExhausted after this many expansions (with
   /// jump points an expansion is a jump point, each of which may scan many cells).
@@ -57,8 +60,9 @@ struct SearchOptions {
   std::uint32_t stop_check_interval = 1024;  ///< expansions between stop-predicate polls
 };
 
+/// What a search returns besides the path it leaves in the workspace (extractPath reads it).
 struct SearchResult {
-  Status status = Status::kNoPath;
+  Status status = Status::kNoPath;  ///< kOk, kNoPath, kBudgetExhausted, kStopped, kInvalidArgument or kCapacityExceeded
   double cost = std::numeric_limits<double>::infinity();  ///< goal's g when found
   std::size_t expanded = 0;   ///< cells taken from the open list
   std::size_t reached = 0;    ///< cells closed; on kNoPath the size of the start's component
@@ -68,6 +72,7 @@ struct SearchResult {
 
 /// No-op move check: in conservative mode every move between free cells is safe.
 struct AnyMoveAllowed {
+  /// Always true.
   bool operator()(CellIndex, CellIndex) const { return true; }
 };
 
@@ -132,6 +137,7 @@ class SearchWorkspaceCommon {
   /// Parent direction of a closed or open cell (0..7), or kNoParent for the start. After jump
   /// point search the parent lies one or more cells away in that direction.
   std::uint8_t parent(CellIndex c) const { return static_cast<std::uint8_t>(state_.data()[c] & kParentMask); }
+  /// True when c was closed (expanded) by the last search.
   bool closed(CellIndex c) const { return (state_.data()[c] & kClosedBit) != 0; }
   /// The search that filled this workspace last.
   SearchAlgorithm lastAlgorithm() const { return last_; }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "scara_planner/cell_mode.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/bounding_tree.hpp"
 #include "scara_planner/detail/bordered_bits.hpp"
@@ -24,11 +25,14 @@
 
 namespace scara_planner {
 
+/// Handle of a circle in an ObstacleMap, stable until the circle is removed.
 using ObstacleId = std::uint32_t;
+/// No circle: what lookups report when no circle applies.
 constexpr ObstacleId kNoObstacle = 0xFFFFFFFFu;
 
+/// How the C-space is built: the cell rule, the clearance and the rounding allowance.
 struct CSpaceOptions {
-  CellMode mode = CellMode::kConservative;
+  CellMode mode = CellMode::kConservative;  ///< cell rule (cell_mode.hpp)
   double clearance = 0.0;     ///< metres every link keeps from every obstacle, >= 0
   /// Metres added to every collision distance while rasterising, so that rounding can never
   /// free a colliding cell; it may block a cell whose closest configuration is this close.
@@ -38,6 +42,8 @@ struct CSpaceOptions {
   double link_underside_z = -std::numeric_limits<double>::infinity();
 };
 
+/// kOk, or kInvalidArgument for a negative, non-finite or too large clearance, or a tolerance
+/// outside [0, 1e-6].
 [[nodiscard]] inline Status validate(const CSpaceOptions& o) {
   if (!isFinite(o.clearance) || o.clearance < 0.0 || o.clearance > kMaxCoordinate) return Status::kInvalidArgument;
   if (!isFinite(o.tolerance) || o.tolerance < 0.0 || o.tolerance > 1e-6) return Status::kInvalidArgument;
@@ -52,7 +58,12 @@ constexpr std::size_t defaultVertexCapacity(std::size_t max_obstacles) {
   return max_obstacles == 0 ? kMaxPolygonVertices : 8;
 }
 
-/// MaxVertices: the polygon capacity of each obstacle slot (3..64).
+/// The C-space of one robot on one grid: one bit per cell, set when the cell is blocked by some
+/// obstacle (by the rule of CSpaceOptions::mode), each obstacle rasterised in closed form one
+/// q1 column at a time. add / move / remove re-rasterise only the columns an obstacle touches;
+/// with setDeferred(true) columns are only marked pending and rasterised on demand. Fixed-size
+/// (no heap) when MaxCells and MaxObstacles are > 0. MaxVertices: the polygon capacity of each
+/// obstacle slot (3..64).
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0,
           std::size_t MaxVertices = defaultVertexCapacity(MaxObstacles)>
 class ObstacleMap {
@@ -109,9 +120,13 @@ class ObstacleMap {
     return Status::kOk;
   }
 
+  /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// The robot it was configured for.
   const Robot& robot() const { return robot_; }
+  /// The grid it was configured for.
   const GridGeometry& grid() const { return grid_; }
+  /// The C-space options it was configured with.
   const CSpaceOptions& options() const { return options_; }
 
   /// Adds a circle; *id (optional) receives its handle. kInvalidObstacle, kCapacityExceeded.
@@ -211,6 +226,7 @@ class ObstacleMap {
     return Status::kOk;
   }
 
+  /// Removes every circle; the map stays configured, every cell free.
   void clear() {
     slots_.clear();
     free_slots_.clear();
@@ -220,6 +236,7 @@ class ObstacleMap {
     clearBitmaps();
   }
 
+  /// Circles held.
   std::size_t obstacleCount() const { return active_count_; }
   /// Visits every active obstacle as f(ObstacleId, const ShapeType&), in ascending id order
   /// (for a map filled by assign(), the input order).
@@ -231,11 +248,14 @@ class ObstacleMap {
   /// Does the obstacle block the links at all (its height above the links' underside)?
   bool blocksLinks(const ShapeType& s) const { return !(s.height <= options_.link_underside_z); }
 
+  /// True when flat index i is blocked (a pending column reads blocked).
   bool blocked(CellIndex i) const {
     fence();
     return (bits_.data()[i >> 6] >> (i & 63u)) & 1u;
   }
+  /// True when cell c is blocked (a pending column reads blocked).
   bool blocked(const Cell& c) const { return blocked(grid_.index(c)); }
+  /// The blocked bits, bit col * rows + row of word (that / 64); pending columns read blocked.
   const std::uint64_t* bits() const {
     fence();
     return bits_.data();
@@ -254,6 +274,7 @@ class ObstacleMap {
     fence();
     return bands_.data();
   }
+  /// Blocked cells (pending columns counted as blocked).
   std::size_t blockedCount() const {
     fence();
     std::size_t n = 0;
@@ -279,8 +300,11 @@ class ObstacleMap {
     deferred_ = on;
     if (!on) rasterizeAll();
   }
+  /// True while rasterisation is deferred (setDeferred).
   bool deferred() const { return deferred_; }
+  /// Columns marked pending and not yet rasterised.
   std::size_t pendingColumns() const { return pending_count_; }
+  /// True when column col is pending.
   bool pending(int col) const { return testColumn(pending_, col); }
   /// The highest pending column <= col, or -1 if there is none.
   int pendingAtOrBelow(int col) const {
@@ -329,6 +353,7 @@ class ObstacleMap {
     }
     if (changed) ++revision_;
   }
+  /// rasterize() of every column: afterwards no column is pending.
   void rasterizeAll() {
     if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);
   }

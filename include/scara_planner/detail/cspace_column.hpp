@@ -2,7 +2,7 @@
 //
 // Upper arm: collides for q1 in one open arc (q2-independent), so it blocks whole columns.
 // Forearm: for a fixed q1 the forearm is a segment pivoting at the elbow, so its colliding q2
-// set is one open arc with closed-form ends. For a column [a, b] (conservative mode) we need
+// set is one open arc with closed-form ends. For a column [a, b] (conservative mode) the cells to block come from
 // the projection P = {q2 : some q1 in [a, b] collides}. P can only change membership where
 // (i) the fixed-q1 set at q1 = a or q1 = b starts or ends, or (ii) the inflated forearm
 // capsule at fixed q2, rotated rigidly about the base, becomes tangent to the circle of radius
@@ -18,21 +18,12 @@
 #include <cmath>
 #include <limits>
 
+#include "scara_planner/cell_mode.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/trig.hpp"
 #include "scara_planner/grid.hpp"
 
 namespace scara_planner {
-
-/// How a cell is judged: kConservative blocks a cell when any configuration in the closed cell
-/// collides (every straight move between adjacent free centres is then collision-free);
-/// kCenter blocks it when its centre collides (moves are then checked one by one).
-enum class CellMode : std::uint8_t { kConservative, kCenter };
-
-constexpr const char* toString(CellMode m) { return m == CellMode::kConservative ? "conservative" : "center"; }
-
-/// Which link blocks a cell; used to attribute cells (pictures, diagnostics).
-enum LinkMask : std::uint8_t { kUpperArm = 1, kForearm = 2, kBothLinks = 3 };
 
 namespace detail {
 
