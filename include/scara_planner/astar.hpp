@@ -97,21 +97,21 @@ constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
 constexpr std::size_t skipWords(std::size_t cols, std::size_t rows) {
   return ((rows + 63) / 64) * ((blockColumns(cols) + 63) / 64) + blockColumns(cols) * (((rows + 63) / 64 + 63) / 64);
 }
-/// What GuardedBits needs when the caller has the column-major copy: the row-major copy,
+/// What BorderedCopies needs when the caller has the column-major copy: the row-major copy,
 /// three bits per block (filled; cells possibly not all free; cells all blocked) and the
 /// block summaries.
-constexpr std::size_t guardedRowWords(std::size_t cols, std::size_t rows) {
-  return guardedWords(cols, rows) + 3 * filledBlockWords(cols, rows) + skipWords(cols, rows);
+constexpr std::size_t borderedRowWords(std::size_t cols, std::size_t rows) {
+  return borderedWords(cols, rows) + 3 * filledBlockWords(cols, rows) + skipWords(cols, rows);
 }
-/// Everything GuardedBits needs with its own column-major copy (after the above).
-constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
-  return guardedRowWords(cols, rows) + guardedWords(cols, rows);
+/// Everything BorderedCopies needs with its own column-major copy (after the above).
+constexpr std::size_t borderedCopiesWords(std::size_t cols, std::size_t rows) {
+  return borderedRowWords(cols, rows) + borderedWords(cols, rows);
 }
-/// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
+/// borderedCopiesWords() of any grid of at most max_cells cells: the copies as above; the blocks
 /// B = (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1, three bits
 /// each; the summaries at most 2 (B / 64 + 1) + bands + block columns words, and bands +
 /// block columns <= (cols + rows) / 64 + 2 <= (max_cells + 1) / 64 + 2.
-constexpr std::size_t guardedCapacity(std::size_t max_cells) {
+constexpr std::size_t borderedCapacity(std::size_t max_cells) {
   return max_cells == 0 ? 0
                         : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) +
                               5 * ((max_cells / 4096 + max_cells / 32 + 64) / 64 + 1) + (max_cells + 1) / 64 + 2;
@@ -144,9 +144,9 @@ class SearchWorkspaceCommon {
   /// Row-major 64 x 64 blocks that jump point searches have filled since the copies were last
   /// rebuilt (for benchmarks: how much of the grid runs along q1 reached); 0 before any.
   std::size_t rowBlocksFilled() const {
-    if (guarded_from_ == nullptr) return 0;
-    const std::size_t cols = static_cast<std::size_t>(guarded_cols_), rows = static_cast<std::size_t>(guarded_rows_);
-    const std::uint64_t* filled = guarded_.data() + guardedWords(cols, rows);
+    if (bordered_from_ == nullptr) return 0;
+    const std::size_t cols = static_cast<std::size_t>(bordered_cols_), rows = static_cast<std::size_t>(bordered_rows_);
+    const std::uint64_t* filled = bordered_.data() + borderedWords(cols, rows);
     std::size_t n = 0;
     for (std::size_t k = 0; k < filledBlockWords(cols, rows); ++k)
       n += static_cast<std::size_t>(__builtin_popcountll(filled[k]));
@@ -164,22 +164,22 @@ class SearchWorkspaceCommon {
   /// Makes room for the state bytes of n cells and the jump point copies of `words` words;
   /// false when a fixed capacity is too small.
   [[nodiscard]] bool reserveCommon(std::size_t n, std::size_t words) {
-    if (!state_.reserve(n) || (words != 0 && !guarded_.reserve(words))) return false;
-    if (words > guarded_reserved_) {  // possibly new memory: nothing in it is defined
-      guarded_reserved_ = words;
-      guarded_defined_ = 0;
-      guarded_from_ = nullptr;
-      row_words_zero_ = true;  // defineGuarded() zeroes it before the search uses it
+    if (!state_.reserve(n) || (words != 0 && !bordered_.reserve(words))) return false;
+    if (words > bordered_reserved_) {  // possibly new memory: nothing in it is defined
+      bordered_reserved_ = words;
+      bordered_defined_ = 0;
+      bordered_from_ = nullptr;
+      row_words_zero_ = true;  // defineBordered() zeroes it before the search uses it
     }
     return true;
   }
-  /// Gives the first `words` words of guarded_ defined values (zero) where they have none yet.
+  /// Gives the first `words` words of bordered_ defined values (zero) where they have none yet.
   /// The copies are filled piecewise, with masked writes beside bits not filled yet, so every
   /// word they use must be defined from the start; each word is zeroed once per allocation.
-  void defineGuarded(std::size_t words) {
-    if (words <= guarded_defined_) return;
-    std::memset(guarded_.data() + guarded_defined_, 0, (words - guarded_defined_) * sizeof(std::uint64_t));
-    guarded_defined_ = words;
+  void defineBordered(std::size_t words) {
+    if (words <= bordered_defined_) return;
+    std::memset(bordered_.data() + bordered_defined_, 0, (words - bordered_defined_) * sizeof(std::uint64_t));
+    bordered_defined_ = words;
   }
   void begin(SearchAlgorithm a, const MoveCosts& c) {
     last_ = a;
@@ -188,13 +188,13 @@ class SearchWorkspaceCommon {
   }
 
   ScratchArray<std::uint8_t, MaxCells> state_;
-  ScratchArray<std::uint64_t, guardedCapacity(MaxCells)> guarded_;
-  // What guarded_ was built from (jump point search skips the copy while it is unchanged).
-  const std::uint64_t* guarded_from_ = nullptr;
-  std::size_t guarded_reserved_ = 0, guarded_defined_ = 0;  // guarded_: words asked for, words defined
-  const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
-  std::uint64_t guarded_revision_ = 0;
-  int guarded_cols_ = 0, guarded_rows_ = 0;
+  ScratchArray<std::uint64_t, borderedCapacity(MaxCells)> bordered_;
+  // What bordered_ was built from (jump point search skips the copy while it is unchanged).
+  const std::uint64_t* bordered_from_ = nullptr;
+  std::size_t bordered_reserved_ = 0, bordered_defined_ = 0;  // bordered_: words asked for, words defined
+  const std::uint64_t* bordered_by_col_ = nullptr;  // the caller's column-major copy, if any
+  std::uint64_t bordered_revision_ = 0;
+  int bordered_cols_ = 0, bordered_rows_ = 0;
   // What the row-major words hold, whatever was built since: all zero (fresh), or blocks of a
   // row_cols_ x row_rows_ grid as its block bits describe them.
   bool row_words_zero_ = true;
@@ -241,9 +241,9 @@ class SearchWorkspace : public detail::SearchWorkspaceCommon<MaxCells> {
   [[nodiscard]] Status reserve(std::size_t n) {
     return n <= MaxCells && this->reserveCommon(n, 0) ? Status::kOk : Status::kCapacityExceeded;
   }
-  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
+  /// Makes room for jump point search on a cols x rows grid (its bordered bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    return cols * rows <= MaxCells && this->reserveCommon(cols * rows, detail::guardedBitsWords(cols, rows))
+    return cols * rows <= MaxCells && this->reserveCommon(cols * rows, detail::borderedCopiesWords(cols, rows))
                ? Status::kOk
                : Status::kCapacityExceeded;
   }
@@ -311,9 +311,9 @@ class SearchWorkspace<0, 0> : public detail::SearchWorkspaceCommon<0> {
     }
     return Status::kOk;
   }
-  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
+  /// Makes room for jump point search on a cols x rows grid (its bordered bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    if (reserve(cols * rows) != Status::kOk || !reserveCommon(cols * rows, detail::guardedBitsWords(cols, rows)) ||
+    if (reserve(cols * rows) != Status::kOk || !reserveCommon(cols * rows, detail::borderedCopiesWords(cols, rows)) ||
         !touched_.reserve(cols * rows) || !jump_len_.reserve(cols * rows))
       return Status::kCapacityExceeded;
     return Status::kOk;

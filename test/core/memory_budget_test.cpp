@@ -27,7 +27,7 @@ constexpr std::size_t align8(std::size_t n) { return (n + 7) / 8 * 8; }
 
 template <std::size_t M, std::size_t K>
 constexpr std::size_t searchVariableBytes() {
-  return kSearchBytesPerCell * M + kSearchBytesPerOpenSlot * K + 8 * sp::detail::guardedCapacity(M);
+  return kSearchBytesPerCell * M + kSearchBytesPerOpenSlot * K + 8 * sp::detail::borderedCapacity(M);
 }
 
 // The fixed part of a workspace (pointers, counters, move costs) is the same for every size.
@@ -39,7 +39,7 @@ TEST(MemoryBudget, SearchStateIsThreeBytesPerCellPlusOpenSlots) {
   EXPECT_EQ(sizeof(sp::SearchWorkspace<1600, 1600>), align8(fixed + searchVariableBytes<1600, 1600>()));
   EXPECT_EQ(sizeof(sp::SearchWorkspace<60000, 7564>), align8(fixed + searchVariableBytes<60000, 7564>()));
   EXPECT_EQ(sp::defaultOpenCapacity(1600), 264u);
-  std::printf("search state: %zu B/cell + %zu B/open slot + jump point copies 8 x guardedCapacity(M) + %zu fixed\n",
+  std::printf("search state: %zu B/cell + %zu B/open slot + jump point copies 8 x borderedCapacity(M) + %zu fixed\n",
               kSearchBytesPerCell, kSearchBytesPerOpenSlot, fixed);
 }
 
@@ -57,7 +57,7 @@ TEST(MemoryBudget, ReferencePlannerAndPathFit32KiB) {
   const std::size_t slot = sizeof(sp::ObstacleMap<1600, 2>) - sizeof(sp::ObstacleMap<1600, 1>);
   const std::size_t cspace = sizeof(Map) - 8 * slot;  // bit maps, column sets, robot, grid
   const std::size_t search = sizeof(P::Workspace);
-  const std::size_t copies = 8 * sp::detail::guardedCapacity(1600);
+  const std::size_t copies = 8 * sp::detail::borderedCapacity(1600);
   const std::size_t planner_rest = sizeof(P) - sizeof(Map) - search;
   const std::size_t path = sizeof(sp::PathResult<kReferencePathCells>);
   const std::size_t total = sizeof(P) + path;
