@@ -95,21 +95,21 @@ constexpr std::size_t filledBlockWords(std::size_t cols, std::size_t rows) {
 constexpr std::size_t skipWords(std::size_t cols, std::size_t rows) {
   return ((rows + 63) / 64) * ((blockColumns(cols) + 63) / 64) + blockColumns(cols) * (((rows + 63) / 64 + 63) / 64);
 }
-/// What GuardedBits needs when the caller has the column-major copy: the row-major copy,
+/// What BorderedCopies needs when the caller has the column-major copy: the row-major copy,
 /// three bits per block (filled; cells possibly not all free; cells all blocked) and the
 /// block summaries.
-constexpr std::size_t guardedRowWords(std::size_t cols, std::size_t rows) {
-  return guardedWords(cols, rows) + 3 * filledBlockWords(cols, rows) + skipWords(cols, rows);
+constexpr std::size_t borderedRowWords(std::size_t cols, std::size_t rows) {
+  return borderedWords(cols, rows) + 3 * filledBlockWords(cols, rows) + skipWords(cols, rows);
 }
-/// Everything GuardedBits needs with its own column-major copy (after the above).
-constexpr std::size_t guardedBitsWords(std::size_t cols, std::size_t rows) {
-  return guardedRowWords(cols, rows) + guardedWords(cols, rows);
+/// Everything BorderedCopies needs with its own column-major copy (after the above).
+constexpr std::size_t borderedCopiesWords(std::size_t cols, std::size_t rows) {
+  return borderedRowWords(cols, rows) + borderedWords(cols, rows);
 }
-/// guardedBitsWords() of any grid of at most max_cells cells: the copies as above; the blocks
+/// borderedCopiesWords() of any grid of at most max_cells cells: the copies as above; the blocks
 /// B = (cols / 64 + 1)(rows / 64 + 1) <= max_cells / 4096 + 2 max_cells / 64 + 1, three bits
 /// each; the summaries at most 2 (B / 64 + 1) + bands + block columns words, and bands +
 /// block columns <= (cols + rows) / 64 + 2 <= (max_cells + 1) / 64 + 2.
-constexpr std::size_t guardedCapacity(std::size_t max_cells) {
+constexpr std::size_t borderedCapacity(std::size_t max_cells) {
   return max_cells == 0 ? 0
                         : 2 * ((64 + 3 * max_cells + 6 + 63) / 64 + 2) +
                               5 * ((max_cells / 4096 + max_cells / 32 + 64) / 64 + 1) + (max_cells + 1) / 64 + 2;
@@ -142,17 +142,17 @@ class SearchWorkspace {
     }
     return Status::kOk;
   }
-  /// Makes room for jump point search on a cols x rows grid (its guarded bit copy).
+  /// Makes room for jump point search on a cols x rows grid (its bordered bit copy).
   [[nodiscard]] Status reserveJumpPoint(std::size_t cols, std::size_t rows) {
-    const std::size_t words = detail::guardedBitsWords(cols, rows);
-    if (reserve(cols * rows) != Status::kOk || !guarded_.reserve(words) || !touched_.reserve(cols * rows) ||
+    const std::size_t words = detail::borderedCopiesWords(cols, rows);
+    if (reserve(cols * rows) != Status::kOk || !bordered_.reserve(words) || !touched_.reserve(cols * rows) ||
         !jump_len_.reserve(cols * rows))
       return Status::kCapacityExceeded;
-    if (words > guarded_reserved_) {  // possibly new memory: nothing in it is defined
-      guarded_reserved_ = words;
-      guarded_defined_ = 0;
-      guarded_from_ = nullptr;
-      row_words_zero_ = true;  // defineGuarded() zeroes it before the search uses it
+    if (words > bordered_reserved_) {  // possibly new memory: nothing in it is defined
+      bordered_reserved_ = words;
+      bordered_defined_ = 0;
+      bordered_from_ = nullptr;
+      row_words_zero_ = true;  // defineBordered() zeroes it before the search uses it
     }
     return Status::kOk;
   }
@@ -173,9 +173,9 @@ class SearchWorkspace {
   /// Row-major 64 x 64 blocks that jump point searches have filled since the copies were last
   /// rebuilt (for benchmarks: how much of the grid runs along q1 reached); 0 before any.
   std::size_t rowBlocksFilled() const {
-    if (guarded_from_ == nullptr) return 0;
-    const std::size_t cols = static_cast<std::size_t>(guarded_cols_), rows = static_cast<std::size_t>(guarded_rows_);
-    const std::uint64_t* filled = guarded_.data() + detail::guardedWords(cols, rows);
+    if (bordered_from_ == nullptr) return 0;
+    const std::size_t cols = static_cast<std::size_t>(bordered_cols_), rows = static_cast<std::size_t>(bordered_rows_);
+    const std::uint64_t* filled = bordered_.data() + detail::borderedWords(cols, rows);
     std::size_t n = 0;
     for (std::size_t k = 0; k < detail::filledBlockWords(cols, rows); ++k)
       n += static_cast<std::size_t>(__builtin_popcountll(filled[k]));
@@ -212,13 +212,13 @@ class SearchWorkspace {
     CellIndex cell;
     std::uint32_t next;
   };
-  /// Gives the first `words` words of guarded_ defined values (zero) where they have none yet.
+  /// Gives the first `words` words of bordered_ defined values (zero) where they have none yet.
   /// The copies are filled piecewise, with masked writes beside bits not filled yet, so every
   /// word they use must be defined from the start; each word is zeroed once per allocation.
-  void defineGuarded(std::size_t words) {
-    if (words <= guarded_defined_) return;
-    std::memset(guarded_.data() + guarded_defined_, 0, (words - guarded_defined_) * sizeof(std::uint64_t));
-    guarded_defined_ = words;
+  void defineBordered(std::size_t words) {
+    if (words <= bordered_defined_) return;
+    std::memset(bordered_.data() + bordered_defined_, 0, (words - bordered_defined_) * sizeof(std::uint64_t));
+    bordered_defined_ = words;
   }
   void begin(SearchAlgorithm a, const MoveCosts& c) {
     last_ = a;
@@ -229,7 +229,7 @@ class SearchWorkspace {
   ScratchArray<std::uint8_t, MaxCells> state_;
   ScratchArray<Node, MaxCells> nodes_;
   ScratchArray<HeapEntry, MaxCells> low_;
-  ScratchArray<std::uint64_t, detail::guardedCapacity(MaxCells)> guarded_;
+  ScratchArray<std::uint64_t, detail::borderedCapacity(MaxCells)> bordered_;
   // Jump point search: cells from each open or closed jump point back to its parent (valid
   // where the state has a parent direction).
   ScratchArray<std::uint32_t, MaxCells> jump_len_;
@@ -237,12 +237,12 @@ class SearchWorkspace {
   // except at touched_[0 .. touched_count_). A* and the no-path flood fill dirty everything.
   ScratchArray<CellIndex, MaxCells> touched_;
   std::size_t touched_count_ = 0, zero_upto_ = 0, reserved_ = 0;
-  // What guarded_ was built from (jump point search skips the copy while it is unchanged).
-  const std::uint64_t* guarded_from_ = nullptr;
-  std::size_t guarded_reserved_ = 0, guarded_defined_ = 0;  // guarded_: words asked for, words defined
-  const std::uint64_t* guarded_by_col_ = nullptr;  // the caller's column-major copy, if any
-  std::uint64_t guarded_revision_ = 0;
-  int guarded_cols_ = 0, guarded_rows_ = 0;
+  // What bordered_ was built from (jump point search skips the copy while it is unchanged).
+  const std::uint64_t* bordered_from_ = nullptr;
+  std::size_t bordered_reserved_ = 0, bordered_defined_ = 0;  // bordered_: words asked for, words defined
+  const std::uint64_t* bordered_by_col_ = nullptr;  // the caller's column-major copy, if any
+  std::uint64_t bordered_revision_ = 0;
+  int bordered_cols_ = 0, bordered_rows_ = 0;
   // What the row-major words hold, whatever was built since: all zero (fresh), or blocks of a
   // row_cols_ x row_rows_ grid as its block bits describe them.
   bool row_words_zero_ = true;

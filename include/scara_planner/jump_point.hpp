@@ -63,26 +63,26 @@ inline void transpose64(std::uint64_t a[64]) {
 
 /// The two bordered copies of the C-space that the search scans: column-major (runs along q2
 /// contiguous) and row-major (runs along q1 contiguous), each (cols + 2) x (rows + 2) bits
-/// (BorderedBits). They live in guardedBitsWords(cols, rows) words: the row-major copy, one
+/// (BorderedBits). They live in borderedCopiesWords(cols, rows) words: the row-major copy, one
 /// bit per 64 x 64 row-major block, the column-major copy. The column-major copy may instead
 /// be the caller's (ObstacleMap::borderedBits()), which saves copying it; then only the first
-/// guardedRowWords(cols, rows) words are used. build() fills the
+/// borderedRowWords(cols, rows) words are used. build() fills the
 /// column-major copy (unless it is the caller's) and the row-major border; the row-major
 /// cells are filled block by block, by bit-matrix transposition, when a scan first needs
 /// them, so a search pays only for the part of the grid its runs along q1 cross.
-class GuardedBits {
+class BorderedCopies {
  public:
   /// Over `words` for the C-space `src` (bit col * rows + row set = blocked) and, when not
   /// null, its bordered column-major form `by_col`; both must stay unchanged while the copies
-  /// are used. A GuardedBits over words that build() filled from the same C-space may take
+  /// are used. A BorderedCopies over words that build() filled from the same C-space may take
   /// them up again.
   /// `bands` (optional, only with by_col): ObstacleMap::columnBands() of the same C-space,
   /// which tells the blocks without a blocked cell without reading them.
-  GuardedBits(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col,
+  BorderedCopies(std::uint64_t* words, int cols, int rows, const std::uint64_t* src, const std::uint64_t* by_col,
               const std::uint64_t* bands = nullptr)
       : src_(src), bands_(by_col ? bands : nullptr), own_col_(by_col == nullptr), cols_(cols), rows_(rows),
         block_cols_(static_cast<int>(blockColumns(static_cast<std::size_t>(cols)))) {
-    per_ = guardedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
+    per_ = borderedWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     row_w_ = words;
     block_words_ = filledBlockWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     filled_ = words + per_;
@@ -94,7 +94,7 @@ class GuardedBits {
     col_skip_words_ = (bands_n_ + 63) / 64;
     band_skip_ = ones_ + block_words_;
     col_skip_ = band_skip_ + static_cast<std::size_t>(bands_n_) * static_cast<std::size_t>(band_skip_words_);
-    col_w_ = words + guardedRowWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
+    col_w_ = words + borderedRowWords(static_cast<std::size_t>(cols), static_cast<std::size_t>(rows));
     by_col_ = BorderedBits{own_col_ ? col_w_ : by_col, static_cast<std::int64_t>(rows) + 2};
     by_row_ = BorderedBits{row_w_, static_cast<std::int64_t>(cols) + 2};
   }
@@ -102,9 +102,9 @@ class GuardedBits {
   /// Copies the C-space column-major (unless the caller's copy is used), sets the row-major
   /// border, marks every row-major block unfilled and builds the block summaries.
   /// row_words_known: the row-major words hold what the block bits say (zero since
-  /// allocation, or left by an earlier GuardedBits over the same words and grid size);
+  /// allocation, or left by an earlier BorderedCopies over the same words and grid size);
   /// otherwise every block is taken to hold anything.
-  /// row_border_set: such an earlier GuardedBits set the row-major border (nothing else
+  /// row_border_set: such an earlier BorderedCopies set the row-major border (nothing else
   /// writes it), so it is not set again.
   void build(bool row_words_known, bool row_border_set) {
     const std::int64_t n1 = cols_, n2 = rows_;
@@ -310,7 +310,7 @@ class GuardedBits {
 };
 
 /// A cell's bit index in both copies.
-struct GuardedPos {
+struct BorderedPos {
   std::int64_t col_major, row_major;
   int col, row;
 };
@@ -358,9 +358,9 @@ struct LineWords {
 /// are about to read.
 class Jumper {
  public:
-  Jumper(GuardedBits* b, GuardedPos goal) : b_(b), goal_(goal) {}
+  Jumper(BorderedCopies* b, BorderedPos goal) : b_(b), goal_(goal) {}
 
-  std::uint32_t jump(GuardedPos p, int d, std::size_t* scanned) const {
+  std::uint32_t jump(BorderedPos p, int d, std::size_t* scanned) const {
     switch (d) {
       case 0: return forward<true>(b_->byRow(), p.row_major, goal_.row_major, scanned, p.row, p.col);
       case 1: return backward<true>(b_->byRow(), p.row_major, goal_.row_major, scanned, p.row, p.col);
@@ -507,7 +507,7 @@ class Jumper {
   }
   /// Diagonal: a cell is a jump point when it is the goal, has a forced neighbour, or starts a
   /// straight run (along q1 or q2, same signs) that reaches a jump point.
-  std::uint32_t diagonal(GuardedPos p, int dc, int dr, std::size_t* scanned) const {
+  std::uint32_t diagonal(BorderedPos p, int dc, int dr, std::size_t* scanned) const {
     const BorderedBits& bc = b_->byCol();
     const BorderedBits& br = b_->byRow();
     const std::int64_t sc = dc * bc.stride;
@@ -532,8 +532,8 @@ class Jumper {
     }
   }
 
-  GuardedBits* b_;
-  GuardedPos goal_;
+  BorderedCopies* b_;
+  BorderedPos goal_;
 };
 
 inline int dirIndex(int dc, int dr) {
@@ -544,7 +544,7 @@ inline int dirIndex(int dc, int dr) {
 
 /// The directions worth jumping to from cell i reached in direction d (kNoParent: all eight):
 /// the natural ones plus those made necessary by a blocked neighbour (forced neighbours).
-inline unsigned successorDirections(const GuardedBits& b, std::int64_t i, int d) {
+inline unsigned successorDirections(const BorderedCopies& b, std::int64_t i, int d) {
   if (d >= 8) return 0xFFu;
   const std::int64_t s = b.stride();
   const int dc = kDirCol[d], dr = kDirRow[d];
@@ -611,25 +611,25 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
   std::size_t& touched_count = ws->touched_count_;  // this search's touched cells, for the next one
   touched_count = 0;
   const std::size_t cols = static_cast<std::size_t>(n1), rows = static_cast<std::size_t>(n2);
-  ws->defineGuarded(bordered_by_col ? detail::guardedRowWords(cols, rows) : detail::guardedBitsWords(cols, rows));
-  detail::GuardedBits bits(ws->guarded_.data(), n1, n2, blocked_bits, bordered_by_col, column_bands);
-  if (bits_revision == 0 || bits_revision != ws->guarded_revision_ || blocked_bits != ws->guarded_from_ ||
-      bordered_by_col != ws->guarded_by_col_ || n1 != ws->guarded_cols_ || n2 != ws->guarded_rows_) {
+  ws->defineBordered(bordered_by_col ? detail::borderedRowWords(cols, rows) : detail::borderedCopiesWords(cols, rows));
+  detail::BorderedCopies bits(ws->bordered_.data(), n1, n2, blocked_bits, bordered_by_col, column_bands);
+  if (bits_revision == 0 || bits_revision != ws->bordered_revision_ || blocked_bits != ws->bordered_from_ ||
+      bordered_by_col != ws->bordered_by_col_ || n1 != ws->bordered_cols_ || n2 != ws->bordered_rows_) {
     const bool same_grid = !ws->row_words_zero_ && ws->row_cols_ == n1 && ws->row_rows_ == n2;
     bits.build(ws->row_words_zero_ || same_grid, same_grid);
     ws->row_words_zero_ = false;
     ws->row_cols_ = n1;
     ws->row_rows_ = n2;
-    ws->guarded_from_ = blocked_bits;
-    ws->guarded_by_col_ = bordered_by_col;
-    ws->guarded_revision_ = bits_revision;
-    ws->guarded_cols_ = n1;
-    ws->guarded_rows_ = n2;
+    ws->bordered_from_ = blocked_bits;
+    ws->bordered_by_col_ = bordered_by_col;
+    ws->bordered_revision_ = bits_revision;
+    ws->bordered_cols_ = n1;
+    ws->bordered_rows_ = n2;
   }
   const Cell goal_cell = grid.cell(goal);
   const detail::OctileHeuristic heuristic{goal_cell.col, goal_cell.row, costs.along_q1, costs.along_q2,
                                           costs.diagonal};
-  const detail::Jumper jumper(&bits, detail::GuardedPos{bits.at(goal_cell.col, goal_cell.row),
+  const detail::Jumper jumper(&bits, detail::BorderedPos{bits.at(goal_cell.col, goal_cell.row),
                                                         bits.atByRow(goal_cell.col, goal_cell.row), goal_cell.col,
                                                         goal_cell.row});
   const std::int64_t offset[8] = {n2, -n2, 1, -1, n2 + 1, n2 - 1, -n2 + 1, -n2 - 1};
@@ -664,7 +664,7 @@ SearchResult jumpPointSearch(const GridGeometry& grid, const std::uint64_t* bloc
     const Cell pc = grid.cell(p);
     const int col = pc.col, row = pc.row;
     const std::int64_t gi = bits.at(col, row);
-    const detail::GuardedPos pos{gi, bits.atByRow(col, row), col, row};
+    const detail::BorderedPos pos{gi, bits.atByRow(col, row), col, row};
     for (unsigned m = detail::successorDirections(bits, gi, d_in); m != 0; m &= m - 1) {
       const int d = __builtin_ctz(m);
       const std::uint32_t k = jumper.jump(pos, d, &result.scanned);

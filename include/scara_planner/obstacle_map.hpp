@@ -79,7 +79,7 @@ class ObstacleMap {
     layout_valid_ = false;
     const std::size_t words = (grid.cellCount() + 63) / 64;
     const std::size_t bordered_words =
-        detail::guardedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
+        detail::borderedWords(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
     const std::size_t blocks =
         detail::blockCount(static_cast<std::size_t>(grid.cols()), static_cast<std::size_t>(grid.rows()));
     const std::size_t col_words = (static_cast<std::size_t>(grid.cols()) + 63) / 64;
@@ -221,7 +221,7 @@ class ObstacleMap {
     return bits_.data();
   }
   /// The same cells in the bordered column-major layout (detail::BorderedBits, stride rows + 2,
-  /// detail::guardedWords(cols, rows) words, every border bit set).
+  /// detail::borderedWords(cols, rows) words, every border bit set).
   const std::uint64_t* borderedBits() const {
     fence();
     return bordered_.data();

@@ -250,7 +250,7 @@ struct CallerCopies {
   explicit CallerCopies(const BitGrid& g) {
     const int cols = g.geometry.cols(), rows = g.geometry.rows();
     const sp::detail::BorderedBits b{nullptr, rows + 2};
-    bordered.assign(sp::detail::guardedWords(cols, rows), 0);
+    bordered.assign(sp::detail::borderedWords(cols, rows), 0);
     bands.assign(sp::detail::blockCount(cols, rows), 0);
     for (int c = -1; c <= cols; ++c) {
       for (int r = -1; r <= rows; ++r) {
@@ -352,8 +352,8 @@ TEST(JumpPoint, BlockSummariesFindTheNextBlockWithABlockedCell) {
     const int n = 1 + static_cast<int>(rng() % 30);
     for (int k = 0; k < n; ++k)
       g.block(static_cast<int>(rng() % static_cast<unsigned>(cols)), static_cast<int>(rng() % static_cast<unsigned>(rows)));
-    std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
-    sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
+    std::vector<std::uint64_t> words(sp::detail::borderedCopiesWords(cols, rows));
+    sp::detail::BorderedCopies b(words.data(), cols, rows, g.bits.data(), nullptr);
     b.build(true, false);
     auto blockBusy = [&](int c0, int r0) {  // the 64 x 64 block holding (c0, r0)
       for (int c = c0 / 64 * 64; c < c0 / 64 * 64 + 64 && c < cols; ++c)
@@ -421,7 +421,7 @@ TEST(JumpPoint, StartEqualsGoalAndSingleCellGrids) {
 }
 
 TEST(JumpPoint, FixedCapacityWorkspaceFitsTheWorstShape) {
-  // guardedCapacity(M) must hold the bordered copy of every grid of at most M cells.
+  // borderedCapacity(M) must hold the bordered copy of every grid of at most M cells.
   constexpr std::size_t kCells = 96;
   sp::SearchWorkspace<kCells> ws;
   for (std::size_t cols = 1; cols <= kCells; ++cols) {
@@ -518,7 +518,7 @@ TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
   // block that already holds its content is not rewritten), then words of unknown content.
   std::mt19937 rng(5);
   for (auto [cols, rows] : {std::pair<int, int>{1, 1}, {3, 130}, {130, 3}, {64, 64}, {65, 63}, {200, 129}}) {
-    std::vector<std::uint64_t> words(sp::detail::guardedBitsWords(cols, rows));
+    std::vector<std::uint64_t> words(sp::detail::borderedCopiesWords(cols, rows));
     for (int round = 0; round < 6; ++round) {
       BitGrid g(cols, rows);
       // Rounds 1-5: each 64 x 64 block all free, all blocked or a third blocked.
@@ -533,7 +533,7 @@ TEST(JumpPoint, BorderedCopiesHoldEveryCellAndABlockedBorder) {
       const bool known = round != 5;
       if (!known)
         for (std::uint64_t& w : words) w = (static_cast<std::uint64_t>(rng()) << 32) ^ rng();
-      sp::detail::GuardedBits b(words.data(), cols, rows, g.bits.data(), nullptr);
+      sp::detail::BorderedCopies b(words.data(), cols, rows, g.bits.data(), nullptr);
       b.build(known, known && round > 0);  // the border as round 0 set it, unless overwritten
       // The row-major blocks are filled on demand: fill them in a random order, a few cells'
       // worth at a time, as scans would.

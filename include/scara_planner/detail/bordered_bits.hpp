@@ -12,7 +12,7 @@ namespace detail {
 /// Words of one bordered copy of the blocked bits that jump point search scans (see
 /// BorderedBits): (cols + 2) x (rows + 2) bits behind a 64-bit margin, plus a word either
 /// side for unaligned loads. For a capacity of M cells, (cols + 2)(rows + 2) <= 3M + 6.
-constexpr std::size_t guardedWords(std::size_t cols, std::size_t rows) {
+constexpr std::size_t borderedWords(std::size_t cols, std::size_t rows) {
   return (64 + (cols + 2) * (rows + 2) + 63) / 64 + 2;
 }
 /// 64 x 64 blocks of a cols x rows grid, numbered band * blockColumns(cols) + col / 64 with
