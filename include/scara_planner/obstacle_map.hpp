@@ -52,10 +52,11 @@ struct CSpaceOptions {
 }
 
 /// The polygon capacity of an obstacle slot unless given: 64 (kMaxPolygonVertices) in a
-/// growable map, 8 in a fixed-size one (boxes and simple fixtures; each vertex costs 16 bytes
-/// per slot).
+/// growable map; 0 (circles only) in a fixed-size one, whose firmware image then holds no
+/// polygon code (about 15 KB of Cortex-M7 flash). A fixed-size map given a capacity (e.g. 8
+/// for boxes and simple fixtures; 16 bytes of RAM per vertex and slot) takes polygons too.
 constexpr std::size_t defaultVertexCapacity(std::size_t max_obstacles) {
-  return max_obstacles == 0 ? kMaxPolygonVertices : 8;
+  return max_obstacles == 0 ? kMaxPolygonVertices : 0;
 }
 
 /// The C-space of one robot on one grid: one bit per cell, set when the cell is blocked by some
@@ -63,7 +64,7 @@ constexpr std::size_t defaultVertexCapacity(std::size_t max_obstacles) {
 /// q1 column at a time. add / move / remove re-rasterise only the columns an obstacle touches;
 /// with setDeferred(true) columns are only marked pending and rasterised on demand. Fixed-size
 /// (no heap) when MaxCells and MaxObstacles are > 0. MaxVertices: the polygon capacity of each
-/// obstacle slot (3..64).
+/// obstacle slot (0 or 3..64).
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0,
           std::size_t MaxVertices = defaultVertexCapacity(MaxObstacles)>
 class ObstacleMap {
@@ -409,8 +410,9 @@ class ObstacleMap {
     const double r0 = robot_.link_radius[0], r1 = robot_.link_radius[1];
     forEachNear(
         [&](const CircleObstacle& bound) {
-          const CircleShape c = CircleShape::makeCircle(bound);
-          return std::min(linkMargin(c, pose, 0, r0), linkMargin(c, pose, 1, r1)) < best;
+          const Point2 c(bound.x, bound.y);
+          return std::min(pointSegmentDistance(c, Point2::Zero(), pose.elbow) - r0,
+                          pointSegmentDistance(c, pose.elbow, pose.tip) - r1) - bound.radius < best;
         },
         [&](const Slot& s) {
           if (!blocksLinks(s.shape)) return true;
@@ -449,7 +451,6 @@ class ObstacleMap {
     bool active = false;
   };
 
-  using CircleShape = BasicShape<3>;
   static constexpr std::size_t kTreeThreshold = detail::kBroadPhaseThreshold;
 
   /// Visits the active slots whose enclosing circle may matter: descend(circle) says whether
@@ -457,19 +458,23 @@ class ObstacleMap {
   /// unbounded shapes are always visited.
   template <typename Descend, typename Visit>
   void forEachNear(Descend&& descend, Visit&& visit) const {
-    if (active_count_ <= kTreeThreshold) {
+    if (MaxObstacles != 0 && MaxObstacles <= kTreeThreshold) {  // never enough for the tree
       for (const Slot& s : slots_)
         if (s.active && !visit(s)) return;
       return;
     }
-    if (!tree_valid_) buildTree();
-    for (std::uint32_t id : unbounded_)
-      if (!visit(slots_[id])) return;
-    bool go = true;
-    detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, [&](std::uint32_t id) {
-      go = visit(slots_[id]);
-      return go;
-    });
+    if constexpr (MaxObstacles == 0 || MaxObstacles > kTreeThreshold) {
+      if (active_count_ <= kTreeThreshold) {
+        for (const Slot& s : slots_)
+          if (s.active && !visit(s)) return;
+        return;
+      }
+      if (!tree_valid_) buildTree();
+      for (std::uint32_t id : unbounded_)
+        if (!visit(slots_[id])) return;
+      detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend,
+                                [&](std::uint32_t id) { return visit(slots_[id]); });
+    }
   }
 
   void buildTree() const {
@@ -626,7 +631,7 @@ class ObstacleMap {
       }
       return;
     }
-    polygonRuns(shape, first_col, last_col, links, f);
+    if constexpr (MaxVertices > 0) polygonRuns(shape, first_col, last_col, links, f);
   }
 
   /// A polygon's runs, apart so that its geometry's stack lives only while it runs.

@@ -81,8 +81,8 @@ inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, i
 /// remove through obstacles()), then plan() from a start to a goal configuration. Owns the
 /// ObstacleMap and the SearchWorkspace; with MaxCells and MaxObstacles > 0 every buffer is
 /// static and planning never allocates. MaxOpen: the open-list bound of a fixed-size search
-/// (see SearchWorkspace); MaxVertices: the polygon capacity of each obstacle (3..64; 64 for a
-/// growable map, 8 for a fixed-size one unless given).
+/// (see SearchWorkspace); MaxVertices: the polygon capacity of each obstacle (0 = circles
+/// only, or 3..64; 64 for a growable map, 0 for a fixed-size one unless given).
 template <std::size_t MaxCells = 0, std::size_t MaxObstacles = 0, std::size_t MaxOpen = defaultOpenCapacity(MaxCells),
           std::size_t MaxVertices = defaultVertexCapacity(MaxObstacles)>
 class Planner {

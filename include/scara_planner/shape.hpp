@@ -31,12 +31,14 @@ constexpr const char* toString(ShapeKind k) {
   return k == ShapeKind::kCircle ? "circle" : (k == ShapeKind::kPolygon ? "polygon" : "keep_in");
 }
 
-/// An obstacle or fence. MaxVertices is the polygon capacity (3..64). Heights (metres, top of
+/// An obstacle or fence. MaxVertices is the polygon capacity (3..64, or 0: circles only, which
+/// leaves the polygon code out of a firmware image). Heights (metres, top of
 /// the obstacle above the base plane) are +inf unless given; a map ignores obstacles whose
 /// height does not exceed CSpaceOptions::link_underside_z.
 template <std::size_t MaxVertices = kMaxPolygonVertices>
 struct BasicShape {
-  static_assert(MaxVertices >= 3 && MaxVertices <= kMaxPolygonVertices, "polygon capacity must be 3..64");
+  static_assert(MaxVertices == 0 || (MaxVertices >= 3 && MaxVertices <= kMaxPolygonVertices),
+                "polygon capacity must be 0 (circles only) or 3..64");
   static constexpr std::size_t kCapacity = MaxVertices;
 
   BasicShape() {
@@ -106,7 +108,7 @@ using Shape = BasicShape<>;
 template <std::size_t V>
 ShapeError shapeError(const BasicShape<V>& s, std::size_t* bad_vertex = nullptr) {
   if (std::isnan(s.height) || s.height < 0.0) return ShapeError::kBadHeight;
-  if (s.kind == ShapeKind::kCircle) {
+  if (V == 0 || s.kind == ShapeKind::kCircle) {
     const CircleObstacle& c = s.circle;
     if (!isFinite(c.x) || !isFinite(c.y) || !isFinite(c.radius)) return ShapeError::kNonFinite;
     if (c.radius < 0.0) return ShapeError::kNegativeRadius;
@@ -115,7 +117,11 @@ ShapeError shapeError(const BasicShape<V>& s, std::size_t* bad_vertex = nullptr)
     return ShapeError::kNone;
   }
   if (s.bad_size) return ShapeError::kBadSize;
-  return polygon::validate(s.vertices.data(), s.vertex_count, V, bad_vertex);
+  if constexpr (V > 0) {
+    return polygon::validate(s.vertices.data(), s.vertex_count, V, bad_vertex);
+  } else {
+    return ShapeError::kTooManyVertices;  // a circles-only shape holds no polygon
+  }
 }
 
 /// kOk or kInvalidObstacle (shapeError() says why).
@@ -129,8 +135,12 @@ template <std::size_t V>
 template <std::size_t V>
 CircleObstacle boundingCircle(const BasicShape<V>& s, bool* bounded = nullptr) {
   if (bounded) *bounded = s.kind != ShapeKind::kKeepIn;
-  if (s.kind == ShapeKind::kCircle) return s.circle;
-  return polygon::boundingCircle(s.vertices.data(), s.vertex_count);
+  if (V == 0 || s.kind == ShapeKind::kCircle) return s.circle;
+  if constexpr (V > 0) {
+    return polygon::boundingCircle(s.vertices.data(), s.vertex_count);
+  } else {
+    return s.circle;
+  }
 }
 
 /// Signed distance (metres) from link `link` (0 upper arm, 1 forearm) of pose to the shape's
@@ -140,12 +150,16 @@ template <std::size_t V>
 double linkMargin(const BasicShape<V>& s, const ArmPose& pose, int link, double inflation) {
   const Point2 a = link == 0 ? Point2::Zero() : pose.elbow;
   const Point2 b = link == 0 ? pose.elbow : pose.tip;
-  if (s.kind == ShapeKind::kCircle) {
+  if (V == 0 || s.kind == ShapeKind::kCircle) {
     return pointSegmentDistance(Point2(s.circle.x, s.circle.y), a, b) - s.circle.radius - inflation;
   }
-  const double d = polygon::segmentSignedDistance(s.vertices.data(), s.vertex_count, s.keepIn(), a, b);
-  // With inflation 0 a touching axis (d == 0) is free; only a proper overlap (d < 0) collides.
-  return d - inflation;
+  if constexpr (V > 0) {
+    const double d = polygon::segmentSignedDistance(s.vertices.data(), s.vertex_count, s.keepIn(), a, b);
+    // With inflation 0 a touching axis (d == 0) is free; only a proper overlap (d < 0) collides.
+    return d - inflation;
+  } else {
+    return 0.0;
+  }
 }
 
 /// Collision margin of a configuration against one shape: min over links of linkMargin with
@@ -215,7 +229,11 @@ template <std::size_t V>
 bool motionFree(const Robot& robot, const BasicShape<V>& s, double clearance, const JointVector& a,
                 const JointVector& b, double tol = 1e-10) {
   if (s.kind == ShapeKind::kCircle) return motionFree(robot, s.circle, clearance, a, b, tol);
-  return polygonMotionFree(robot, s, clearance, a, b, tol);
+  if constexpr (V > 0) {
+    return polygonMotionFree(robot, s, clearance, a, b, tol);
+  } else {
+    return false;  // not reached: a circles-only shape holds no polygon
+  }
 }
 
 }  // namespace scara_planner
