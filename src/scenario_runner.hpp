@@ -8,8 +8,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "scara_planner/astar.hpp"  // StopPredicate
+#include "scara_planner/clearance.hpp"  // MapCollisionChecker
 #include "scara_planner/shortcut.hpp"
 #include "scara_planner/trajectory.hpp"
 #include "scenario.hpp"
@@ -66,10 +69,37 @@ inline ShortcutOptions defaultShortcutOptions() { return ShortcutOptions{}; }
 inline BlendOptions defaultBlendOptions() { return BlendOptions{}; }
 inline TimingOptions defaultTimingOptions() { return TimingOptions{}; }
 
+/// A collision checker that answers "not free" to every motion once `stop` fires, and remembers
+/// that it did. shortenPath and blendPath only ever drop a shortcut or a blend on a "not free"
+/// answer, so after a stop they finish within their remaining (then trivial) checks; the caller
+/// discards their result when stopped() is set. The stop is polled before each motion check.
+template <typename Checker>
+class StoppableChecker {
+ public:
+  StoppableChecker(const Checker& checker, const StopPredicate& stop) : checker_(&checker), stop_(stop) {}
+  const Robot& robot() const { return checker_->robot(); }
+  double clearance() const { return checker_->clearance(); }
+  bool segmentFree(const JointVector& a, const JointVector& b, double extra = 0.0, double tol = 1e-10) const {
+    if (stopped_ || (stop_() && (stopped_ = true))) return false;
+    return checker_->segmentFree(a, b, extra, tol);
+  }
+  template <typename F>
+  void forEachCircle(F&& f) const {
+    checker_->forEachCircle(std::forward<F>(f));
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  const Checker* checker_;
+  StopPredicate stop_;
+  mutable bool stopped_ = false;
+};
+
 /// The trajectory layer on one grid path: shortenPath -> blendPath -> timeParameterize.
 struct SmoothedPath {
   Status status = Status::kNotConfigured;
-  std::string failed_stage;  ///< "", "shortening", "blending" or "time parameterisation"
+  std::string failed_stage;  ///< "", "shortening", "blending" or "time parameterisation"; the
+                             ///< stage a stop ended (status kStopped)
   Buffer<JointVector, 0> smoothed;
   ShortcutStats shortcut_stats;
   BlendStats blend_stats;
@@ -79,32 +109,52 @@ struct SmoothedPath {
 
 /// Runs the trajectory layer on `waypoints` (a collision-free grid path) against `map`, with the
 /// options above. On success out->trajectory starts and ends at rest on the exact first and
-/// last waypoint.
+/// last waypoint. `stop` (polled before every motion check of shortening and blending, and
+/// before each stage) ends the run with kStopped and the stage it stopped in.
 template <typename Map, typename Waypoints>
-void smoothPath(const Map& map, const Waypoints& waypoints, const JointLimits& limits, SmoothedPath* out) {
+void smoothPath(const Map& map, const Waypoints& waypoints, const JointLimits& limits, SmoothedPath* out,
+                const StopPredicate& stop = StopPredicate{}) {
   using Clock = std::chrono::steady_clock;
   auto us = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::micro>(b - a).count();
   };
-  const MapCollisionChecker<Map> checker(map);
+  const MapCollisionChecker<Map> map_checker(map);
+  const StoppableChecker<MapCollisionChecker<Map>> checker(map_checker, stop);
+  auto stopped = [&](const char* stage) {
+    if (!checker.stopped() && !stop()) return false;
+    out->status = Status::kStopped;
+    out->failed_stage = stage;
+    return true;
+  };
   const auto t0 = Clock::now();
+  if (stopped("shortening")) return;
   Status s = shortenPath(checker, waypoints, defaultShortcutOptions(), &out->smoothed, &out->shortcut_stats);
   const auto t1 = Clock::now();
   out->shorten_us = us(t0, t1);
+  if (checker.stopped()) {
+    stopped("shortening");
+    return;
+  }
   if (s != Status::kOk) {
     out->status = s;
     out->failed_stage = "shortening";
     return;
   }
   BlendedPath<> blended;
+  if (stopped("blending")) return;
   s = blendPath(checker, out->smoothed, defaultBlendOptions(), &blended, &out->blend_stats);
   const auto t2 = Clock::now();
   out->blend_us = us(t1, t2);
+  if (checker.stopped()) {
+    stopped("blending");
+    return;
+  }
   if (s != Status::kOk) {
     out->status = s;
     out->failed_stage = "blending";
     return;
   }
+  if (stopped("time parameterisation")) return;
   s = timeParameterize(blended, limits, defaultTimingOptions(), &out->trajectory);
   out->parameterize_us = us(t2, Clock::now());
   if (s != Status::kOk) {

@@ -111,6 +111,7 @@ struct Serializer<scara_planner_ros::PlanReply> {
     }
     stream.next(f.cell_ids);
     stream.next(f.planning_time);
+    stream.next(f.total_planning_time);
     stream.next(f.obstacles_header);
   }
 
@@ -122,7 +123,7 @@ struct Serializer<scara_planner_ros::PlanReply> {
     n += r.sampled ? 4 + static_cast<std::uint32_t>(r.pointCount()) * scara_planner_ros::kSerializedPointBytes
                    : serializationLength(f.trajectory.points);
     return n + serializationLength(f.cell_ids) + serializationLength(f.planning_time) +
-           serializationLength(f.obstacles_header);
+           serializationLength(f.total_planning_time) + serializationLength(f.obstacles_header);
   }
 };
 }  // namespace serialization
