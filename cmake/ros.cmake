@@ -58,11 +58,12 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # Tier 2: rostest, a real master and the real node, C++ gtest clients.
-  foreach(t planner_node replan flood)
+  foreach(t planner_node replan flood fallbacks many_obstacles)
     add_rostest_gtest(scara_planner_ros_${t}_test test/ros/${t}.test test/ros/${t}_test.cpp)
     if(TARGET scara_planner_ros_${t}_test)
       target_link_libraries(scara_planner_ros_${t}_test ${catkin_LIBRARIES})
       target_include_directories(scara_planner_ros_${t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/ros
+                                                                     ${CMAKE_CURRENT_SOURCE_DIR}/bench
                                                                      ${catkin_INCLUDE_DIRS})
       add_dependencies(scara_planner_ros_${t}_test ${PROJECT_NAME}_generate_messages_cpp scara_planner_node)
     endif()
@@ -74,7 +75,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(scara_planner_plan_service_bench test/ros/plan_service_bench.test src/ros/plan_service_bench.cpp)
   if(TARGET scara_planner_plan_service_bench)
     target_link_libraries(scara_planner_plan_service_bench ${catkin_LIBRARIES})
-    target_include_directories(scara_planner_plan_service_bench PRIVATE ${catkin_INCLUDE_DIRS})
+    target_include_directories(scara_planner_plan_service_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench ${catkin_INCLUDE_DIRS})
     add_dependencies(scara_planner_plan_service_bench ${PROJECT_NAME}_generate_messages_cpp scara_planner_node)
   endif()
 endif()

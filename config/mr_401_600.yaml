@@ -24,7 +24,9 @@ corner_cutting: true             # true: diagonal grid moves allowed past blocke
 search: auto                     # auto | astar | jump_point: the grid search; auto = jump points where they
                                  # apply (conservative cells, corner cutting), else A*; same optimal cost
 max_expansions: 0                # search expansion budget (cells for A*, jump points for jump_point), >= 0; 0 = unlimited (budget_exhausted when it runs out)
-planning_timeout: 1.0            # s, (0, 60]; wall-clock limit of one search (stopped when it elapses)
+planning_timeout: 1.0            # s, (0, 60]; wall-clock limit of one whole plan, from the request's arrival
+                                 # (search, shortening, blending, timing, sampling); stopped when it
+                                 # elapses, the message naming the stage
 
 # --- Trajectory (the core's layer: shortenPath -> blendPath -> timeParameterize, doc/trajectory.md)
 max_velocity_deg_s: [90.0, 120.0]       # deg/s, per joint, > 0; never exceeded at any instant
@@ -37,15 +39,22 @@ sample_period: 0.004             # s, (0, 1]; the published JointTrajectory has 
 # --- Execution ---------------------------------------------------------------------------------
 execute: false                   # true: simulate execution, publishing joint_states along each trajectory;
                                  # false: read the current configuration from joint_states
+assume_trajectory_followed: false  # true/false; with execute false and no joint_states: true takes the last
+                                 # published trajectory (evaluated now) as the arm's configuration and
+                                 # replans when new obstacles block it; false answers an empty start with
+                                 # no_current_state and never stops a published trajectory
 execution_rate: 50.0             # Hz, (0, 1000]; joint_states rate while simulating
 initial_configuration_deg: [0.0, 0.0]   # deg, simulated configuration at start-up (execute: true); within limits
-replan: true                     # true: when new obstacles block the rest of the trajectory being executed,
-                                 # stop and replan from the current configuration to the same goal
+replan: true                     # true: when new obstacles block the rest of the trajectory being executed
+                                 # (execute or assume_trajectory_followed), stop and replan from the
+                                 # current configuration to the same goal
 transform_timeout: 0.05          # s, (0, 10]; wait for the obstacles frame's transform to the base frame
 
 # --- Visualisation -----------------------------------------------------------------------------
 visualization_rate: 10.0         # Hz, (0, 100]; markers and cspace are republished at most this often, on change
 obstacle_height: 0.3             # m, (0, 100]; height of the obstacle cylinders
+max_obstacle_markers: 2000       # cylinders drawn, [0, 10000]; beyond it the ones nearest to the base are
+                                 # drawn and a text marker says how many are not
 arm_height: 0.3                  # m, height of the link plane in the markers (the URDF's joint 1 height)
 arm_marker_poses: 8              # arm poses drawn along a plan, [2, 1000]
 cspace_display_origin: [0.8, -0.5]  # m, base frame position of the C-space drawing's (q1, q2) = (lower, lower) corner

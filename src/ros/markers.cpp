@@ -1,6 +1,8 @@
 #include "markers.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 
 namespace scara_planner_ros {
 
@@ -31,6 +33,51 @@ geometry_msgs::Point point(const sp::Point2& p, double z) {
 
 }  // namespace
 
+std::vector<visualization_msgs::Marker> obstacleMarkers(const std::vector<sp::CircleObstacle>& obstacles,
+                                                        const MarkerStyle& style, const std::string& frame_id,
+                                                        const ros::Time& stamp) {
+  // The ones nearest to the base (those the arm can meet) first, when not all are drawn.
+  std::vector<std::size_t> order(obstacles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t n = std::min(obstacles.size(), style.max_obstacle_markers);
+  auto nearer = [&obstacles](std::size_t a, std::size_t b) {
+    const sp::CircleObstacle &p = obstacles[a], &q = obstacles[b];
+    const double da = std::hypot(p.x, p.y) - p.radius, db = std::hypot(q.x, q.y) - q.radius;
+    return da < db || (da == db && a < b);
+  };
+  if (n < order.size()) {
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(), nearer);
+    order.resize(n);
+    std::sort(order.begin(), order.end());
+  }
+  std::vector<visualization_msgs::Marker> out;
+  out.reserve(n + 1);
+  for (std::size_t i : order) {
+    const sp::CircleObstacle& c = obstacles[i];
+    auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, frame_id, stamp);
+    m.pose.position.x = c.x;
+    m.pose.position.y = c.y;
+    m.pose.position.z = 0.5 * style.obstacle_height;
+    // RViz does not draw a zero-size cylinder; a point obstacle still shows as a thin post.
+    m.scale.x = m.scale.y = std::max(2.0 * c.radius, 0.005);
+    m.scale.z = style.obstacle_height;
+    m.color.r = 0.85f;
+    m.color.g = 0.25f;
+    m.color.b = 0.2f;
+    m.color.a = 0.8f;
+    out.push_back(m);
+  }
+  if (n < obstacles.size()) {
+    auto text = base("obstacles_not_drawn", 0, visualization_msgs::Marker::TEXT_VIEW_FACING, frame_id, stamp);
+    text.pose.position.z = style.obstacle_height + 0.1;
+    text.scale.x = text.scale.y = text.scale.z = 0.05;
+    text.text = std::to_string(obstacles.size() - n) + " of " + std::to_string(obstacles.size()) +
+                " obstacles not drawn (max_obstacle_markers " + std::to_string(style.max_obstacle_markers) + ")";
+    out.push_back(text);
+  }
+  return out;
+}
+
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
                                             const std::string& frame_id, const ros::Time& stamp) {
   visualization_msgs::MarkerArray out;
@@ -38,23 +85,12 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
   clear.action = visualization_msgs::Marker::DELETEALL;
   out.markers.push_back(clear);
 
-  if (scene.obstacles) {
-    const std::size_t n = std::min(scene.obstacles->size(), style.max_obstacle_markers);
-    for (std::size_t i = 0; i < n; ++i) {
-      const sp::CircleObstacle& c = (*scene.obstacles)[i];
-      auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, frame_id, stamp);
-      m.pose.position.x = c.x;
-      m.pose.position.y = c.y;
-      m.pose.position.z = 0.5 * style.obstacle_height;
-      // RViz does not draw a zero-size cylinder; a point obstacle still shows as a thin post.
-      m.scale.x = m.scale.y = std::max(2.0 * c.radius, 0.005);
-      m.scale.z = style.obstacle_height;
-      m.color.r = 0.85f;
-      m.color.g = 0.25f;
-      m.color.b = 0.2f;
-      m.color.a = 0.8f;
-      out.markers.push_back(m);
-    }
+  if (scene.obstacle_markers) {
+    out.markers.insert(out.markers.end(), scene.obstacle_markers->begin(), scene.obstacle_markers->end());
+    for (std::size_t i = 1; i < out.markers.size(); ++i) out.markers[i].header.stamp = stamp;
+  } else if (scene.obstacles) {
+    const auto obstacles = obstacleMarkers(*scene.obstacles, style, frame_id, stamp);
+    out.markers.insert(out.markers.end(), obstacles.begin(), obstacles.end());
   }
 
   if (!scene.trajectory || !scene.robot || scene.trajectory->knots().empty()) return out;

@@ -18,7 +18,9 @@ struct MarkerStyle {
   double arm_z = 0.3;                  ///< m, height of the link plane (as in the URDF)
   double link_width = 0.02;            ///< m, line width of drawn links
   int arm_poses = 8;                   ///< poses drawn along a plan, >= 2
-  std::size_t max_obstacle_markers = 2000;  ///< obstacles beyond this are not drawn
+  /// Obstacles drawn, nearest to the base first; the rest are not drawn, and a text marker in
+  /// namespace "obstacles_not_drawn" says how many. One CYLINDER marker per drawn circle.
+  std::size_t max_obstacle_markers = 2000;
   CSpaceLayout cspace;
 };
 
@@ -26,12 +28,22 @@ struct MarkerStyle {
 struct SceneView {
   const sp::Robot* robot = nullptr;
   const std::vector<sp::CircleObstacle>* obstacles = nullptr;
+  /// When set, used instead of obstacleMarkers(*obstacles, ...) (a copy made when the obstacles
+  /// changed, so that a new plan does not rebuild them); their stamps are replaced.
+  const std::vector<visualization_msgs::Marker>* obstacle_markers = nullptr;
   const sp::Trajectory<>* trajectory = nullptr;  ///< the core trajectory (blended path + time law)
   const std::vector<std::uint32_t>* cell_ids = nullptr;
   const sp::GridGeometry* grid = nullptr;
 };
 
-/// A DELETEALL followed by the namespaces "obstacles", "arm_poses", "tool_trace", "cspace_path".
+/// The "obstacles" markers (ids = circle indices, 0-based as in the obstacles message) and, when
+/// some are left out, the "obstacles_not_drawn" text.
+std::vector<visualization_msgs::Marker> obstacleMarkers(const std::vector<sp::CircleObstacle>& obstacles,
+                                                        const MarkerStyle& style, const std::string& frame_id,
+                                                        const ros::Time& stamp);
+
+/// A DELETEALL followed by the namespaces "obstacles" (and "obstacles_not_drawn"), "arm_poses",
+/// "tool_trace", "cspace_path".
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
                                             const std::string& frame_id, const ros::Time& stamp);
 

@@ -1,8 +1,10 @@
 #include "planner_ros.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 namespace scara_planner_ros {
 
@@ -54,6 +56,37 @@ struct Deadline {
   static bool expired(void* ctx) {
     return Clock::now() >= static_cast<Deadline*>(ctx)->until || !ros::ok();
   }
+  static Deadline after(Clock::time_point from, double seconds) {
+    return Deadline{from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds))};
+  }
+  sp::StopPredicate predicate() { return sp::StopPredicate{&Deadline::expired, this}; }
+};
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// The circles of a set, for a collision check against only some of the map's circles (the
+/// checker concept of shortenPath, blendPath, pieceFree and minimumClearance).
+class CircleListChecker {
+ public:
+  CircleListChecker(const sp::Robot& robot, double clearance, const std::vector<sp::CircleObstacle>& circles)
+      : robot_(&robot), clearance_(clearance), circles_(&circles) {}
+  const sp::Robot& robot() const { return *robot_; }
+  double clearance() const { return clearance_; }
+  bool segmentFree(const sp::JointVector& a, const sp::JointVector& b, double extra = 0.0, double tol = 1e-10) const {
+    const double c = clearance_ + (extra > 0.0 ? extra : 0.0);
+    for (const sp::CircleObstacle& circle : *circles_)
+      if (!sp::motionFree(*robot_, circle, c, a, b, tol)) return false;
+    return true;
+  }
+  template <typename F>
+  void forEachCircle(F&& f) const {
+    for (const sp::CircleObstacle& circle : *circles_) f(circle);
+  }
+
+ private:
+  const sp::Robot* robot_;
+  double clearance_;
+  const std::vector<sp::CircleObstacle>* circles_;
 };
 
 }  // namespace
@@ -149,6 +182,7 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
     return false;
   }
   pnh.param("execute", p->execute, p->execute);
+  pnh.param("assume_trajectory_followed", p->assume_trajectory_followed, p->assume_trajectory_followed);
   pnh.param("replan", p->replan, p->replan);
   if (!getPositive(pnh, "execution_rate", 0.0, 1000.0, &p->execution_rate, error)) return false;
   if (pnh.hasParam("trajectory_sample_period")) {
@@ -172,6 +206,13 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
 
   MarkerStyle& st = p->style;
   if (!getPositive(pnh, "obstacle_height", 0.0, 100.0, &st.obstacle_height, error)) return false;
+  int max_markers = static_cast<int>(st.max_obstacle_markers);
+  pnh.param("max_obstacle_markers", max_markers, max_markers);
+  if (max_markers < 0 || static_cast<std::size_t>(max_markers) > sp::kMaxObstacles) {
+    *error = "parameter max_obstacle_markers must be in [0, " + std::to_string(sp::kMaxObstacles) + "]";
+    return false;
+  }
+  st.max_obstacle_markers = static_cast<std::size_t>(max_markers);
   pnh.param("arm_height", st.arm_z, st.arm_z);
   pnh.param("arm_marker_poses", st.arm_poses, st.arm_poses);
   if (st.arm_poses < 2 || st.arm_poses > 1000) {
@@ -272,6 +313,7 @@ void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPt
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<sp::CircleObstacle> previous = obstacles_;  // what the active trajectory is known to be free of
   const sp::Status applied = applyObstacles(circles);
   if (applied != sp::Status::kOk) {
     logRejected("obstacles rejected, previous obstacles kept: " + errorMessage(applied));
@@ -280,7 +322,8 @@ void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPt
   obstacles_header_ = msg->header;
   if (obstacles_header_.frame_id.empty()) obstacles_header_.frame_id = params_.base_frame;
   visualization_dirty_ = true;
-  checkActiveTrajectoryLocked();
+  obstacle_markers_.reset();
+  checkActiveTrajectoryLocked(previous);
 }
 
 sp::Status PlannerRos::applyObstacles(const std::vector<sp::CircleObstacle>& circles) {
@@ -340,20 +383,19 @@ bool PlannerRos::currentConfigurationLocked(const ros::SteadyTime& now, sp::Join
     *q = joint_state_;
     return true;
   }
-  if (active_.running) {
-    *q = active_.trajectory.evaluate((now - active_.start).toSec()).q;
+  if (params_.assume_trajectory_followed && active_.published) {
+    // Past its end, evaluate() gives the goal at rest; after a stop, rest_ is where it stopped.
+    *q = active_.running ? active_.trajectory.evaluate((now - active_.start).toSec()).q : rest_;
     return true;
   }
   return false;
 }
 
-PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, const sp::JointVector& goal) {
+PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, const sp::JointVector& goal,
+                                               const sp::StopPredicate& stop) {
   PlanOutcome out;
-  Deadline deadline{Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(params_.planning_timeout))};
   sp::PlanHooks hooks;
-  hooks.stop.fn = &Deadline::expired;
-  hooks.stop.ctx = &deadline;
+  hooks.stop = stop;
   const auto t0 = Clock::now();
   out.status = planner_.plan(start, goal, &path_, hooks);
   out.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -362,7 +404,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
       out.detail = std::to_string(path_.reachable_cells) + " cells reachable from start cell " +
                    std::to_string(path_.start_cell) + ", goal cell " + std::to_string(path_.goal_cell);
     else if (out.status == sp::Status::kStopped)
-      out.detail = "planning_timeout of " + str(params_.planning_timeout) + " s elapsed";
+      out.detail = "planning_timeout of " + str(params_.planning_timeout) + " s elapsed in the grid search";
     else if (out.status == sp::Status::kBudgetExhausted)
       out.detail = "max_expansions = " + std::to_string(params_.planner.search.max_expansions);
     else if (out.status == sp::Status::kStartCellBlocked)
@@ -373,7 +415,12 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   }
   // The core trajectory layer, as scara_plan runs it (src/scenario_runner.hpp).
   sp::SmoothedPath smoothed;
-  sp::smoothPath(planner_.obstacleMapAsIs(), path_.waypoints, params_.limits, &smoothed);
+  sp::smoothPath(planner_.obstacleMapAsIs(), path_.waypoints, params_.limits, &smoothed, stop);
+  if (smoothed.status == sp::Status::kStopped) {
+    out.status = smoothed.status;
+    out.detail = "planning_timeout of " + str(params_.planning_timeout) + " s elapsed in " + smoothed.failed_stage;
+    return out;
+  }
   if (smoothed.status != sp::Status::kOk) {
     out.status = smoothed.status;
     out.detail = "in " + smoothed.failed_stage;
@@ -394,7 +441,8 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
 }
 
 PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal,
-                                                         ElbowChoice elbow, sp::JointVector* goal_q) {
+                                                         ElbowChoice elbow, const sp::StopPredicate& stop,
+                                                         sp::JointVector* goal_q) {
   PlanOutcome out;
   const sp::ElbowPreference preference = elbow == ElbowChoice::kLeft    ? sp::ElbowPreference::kLeft
                                          : elbow == ElbowChoice::kRight ? sp::ElbowPreference::kRight
@@ -413,7 +461,7 @@ PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& 
   std::string durations;
   for (std::size_t i : choice.to_plan) {
     const sp::GoalCandidate& c = choice.candidates[i];
-    PlanOutcome o = planLocked(start, c.q);
+    PlanOutcome o = planLocked(start, c.q, stop);
     total_time += o.planning_time;
     durations += std::string(", ") + sp::toString(c.elbow) + " " +
                  (o.status == sp::Status::kOk ? str(o.trajectory.duration()) + " s" : sp::toKey(o.status));
@@ -441,6 +489,7 @@ trajectory_msgs::JointTrajectory PlannerRos::trajectoryMessage(const sp::Traject
 void PlannerRos::startTrajectoryLocked(const PlanOutcome& plan, const sp::JointVector& goal,
                                        const ros::SteadyTime& now, const trajectory_msgs::JointTrajectory& msg) {
   active_.running = true;
+  active_.published = true;
   active_.trajectory = plan.trajectory;
   active_.start = now;
   active_.goal = goal;
@@ -451,28 +500,52 @@ void PlannerRos::startTrajectoryLocked(const PlanOutcome& plan, const sp::JointV
 }
 
 bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& reply) {
+  // planning_timeout and total_planning_time count from the request's arrival, waiting for the
+  // planner (another plan, an obstacle update) included: what the client waits for.
+  const auto arrival = Clock::now();
+  Deadline deadline = Deadline::after(arrival, params_.planning_timeout);
+  const sp::StopPredicate stop = deadline.predicate();
   std::lock_guard<std::mutex> lock(mutex_);
   scara_planner::PlanResponse& res = reply.fields;
   const ros::SteadyTime now = ros::SteadyTime::now();
   res.obstacles_header = obstacles_header_;
-  auto fail = [&res](sp::Status s, const std::string& detail) {
-    res.success = false;
-    res.error_code = errorCodeOf(s);
-    res.message = errorMessage(s, detail);
-    ROS_DEBUG_STREAM("scara_planner: plan failed: " << res.message);  // the caller has the message
+  auto answer = [&res, &arrival](bool success, std::uint8_t code, const std::string& message) {
+    res.success = success;
+    res.error_code = code;
+    res.message = message;
+    res.total_planning_time = secondsSince(arrival);
+    if (!success) ROS_DEBUG_STREAM("scara_planner: plan failed: " << res.message);  // the caller has the message
     return true;  // the service call itself succeeded; the answer says why planning did not
   };
+  auto fail = [&answer](sp::Status s, const std::string& detail) {
+    return answer(false, errorCodeOf(s), errorMessage(s, detail));
+  };
+
+  // The request's shape first: one goal, a known elbow (doc/ros.md, "Goals").
+  ElbowChoice elbow;
+  if (!parseElbow(req.elbow, &elbow))
+    return fail(sp::Status::kInvalidArgument, "elbow '" + req.elbow + "' must be left, right, auto or empty (= auto)");
+  const auto& p = req.goal_position;
+  const bool position_given = p.x != 0.0 || p.y != 0.0 || p.z != 0.0;  // NaN counts as given
+  if (!req.goal.empty() && position_given)
+    return fail(sp::Status::kInvalidArgument,
+                "both goal and goal_position are given; give one (goal_position only with goal empty)");
+  if (req.goal.empty() && !position_given && req.elbow.empty())
+    return fail(sp::Status::kInvalidArgument,
+                "no goal: give goal (joint angles, rad) or goal_position (tool tip, m; with elbow set for (0, 0, 0))");
 
   sp::JointVector start, goal;
   std::string why;
   if (req.start.empty()) {
     if (!currentConfigurationLocked(now, &start)) {
-      res.success = false;
-      res.error_code = scara_planner::PlanResponse::NO_CURRENT_STATE;
-      res.message = "no_current_state: start is empty and no joint_states with joints " + params_.joint_names[0] +
-                    ", " + params_.joint_names[1] + " has been received";
-      ROS_DEBUG_STREAM("scara_planner: plan failed: " << res.message);  // the caller has the message
-      return true;
+      std::string message = "no_current_state: start is empty and the arm's configuration is unknown: no joint_states "
+                            "with joints " + params_.joint_names[0] + ", " + params_.joint_names[1] +
+                            " has been received";
+      message += params_.assume_trajectory_followed
+                     ? " and no trajectory has been published yet"
+                     : " (execute and assume_trajectory_followed are false, so a published trajectory is not taken "
+                       "as the arm's state)";
+      return answer(false, scara_planner::PlanResponse::NO_CURRENT_STATE, message);
     }
   } else {
     const sp::Status s = jointVectorFromArray(req.start, "start", &start, &why);
@@ -483,25 +556,19 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
   if (!req.goal.empty()) {
     const sp::Status s = jointVectorFromArray(req.goal, "goal", &goal, &why);
     if (s != sp::Status::kOk) return fail(s, why);
-    plan = planLocked(start, goal);
+    plan = planLocked(start, goal, stop);
   } else {
-    ElbowChoice elbow;
-    if (!parseElbow(req.elbow, &elbow))
-      return fail(sp::Status::kInvalidArgument, "elbow '" + req.elbow + "' must be left, right or auto");
-    const auto& p = req.goal_position;
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       return fail(sp::Status::kInvalidArgument, "goal_position is not finite");
     // A start problem is reported as such even when the Cartesian goal is also bad.
     const sp::Robot& robot = params_.planner.robot;
     if (!robot.withinLimits(start)) return fail(sp::Status::kStartOutOfLimits, "");
     if (!planner_.obstacleMapAsIs().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
-    plan = planToPositionLocked(start, p, elbow, &goal);
+    plan = planToPositionLocked(start, p, elbow, stop, &goal);
   }
   res.planning_time = plan.planning_time;
   if (plan.status != sp::Status::kOk) return fail(plan.status, plan.detail);
 
-  res.success = true;
-  res.error_code = errorCodeOf(sp::Status::kOk);
   std::string flips;
   sp::forEachElbowFlip(plan.trajectory, [&flips](const sp::ElbowFlip& f) {
     flips += std::string(flips.empty() ? "" : ", ") + "t = " + str(f.t) + " s at (" + str(f.q.x()) + ", " +
@@ -511,14 +578,24 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
   if (reply.setTrajectory(plan.trajectory, params_.sample_period, params_.joint_names, params_.base_frame) !=
       sp::Status::kOk)
     return fail(sp::Status::kInvalidArgument, "sample_period " + str(params_.sample_period));
-  res.message = "ok: " + str(plan.trajectory.duration()) + " s, " + std::to_string(reply.pointCount()) +
-                " points; " + std::to_string(plan.trajectory.path().size()) + " path pieces, " +
-                std::to_string(plan.blend_stats.blended) + " corners blended, " +
-                std::to_string(plan.blend_stats.sharp) + " sharp; elbow flips: " + (flips.empty() ? "none" : flips) +
-                (plan.note.empty() ? "" : "; " + plan.note);
+  const std::string message =
+      "ok: " + str(plan.trajectory.duration()) + " s, " + std::to_string(reply.pointCount()) + " points; " +
+      std::to_string(plan.trajectory.path().size()) + " path pieces, " + std::to_string(plan.blend_stats.blended) +
+      " corners blended, " + std::to_string(plan.blend_stats.sharp) + " sharp; elbow flips: " +
+      (flips.empty() ? "none" : flips) + (plan.note.empty() ? "" : "; " + plan.note);
   res.cell_ids = plan.cell_ids;
-  if (!req.dry_run) startTrajectoryLocked(plan, goal, now, trajectoryMessage(plan.trajectory));
-  return true;
+  if (!req.dry_run) {
+    // Sampled for the topic before the last deadline check: nothing is published late.
+    const trajectory_msgs::JointTrajectory msg = trajectoryMessage(plan.trajectory);
+    if (stop()) {
+      reply.sampled = false;
+      res.cell_ids.clear();
+      return fail(sp::Status::kStopped, "planning_timeout of " + str(params_.planning_timeout) +
+                                            " s elapsed in sampling the trajectory for planned_trajectory");
+    }
+    startTrajectoryLocked(plan, goal, now, msg);
+  }
+  return answer(true, errorCodeOf(sp::Status::kOk), message);
 }
 
 namespace {
@@ -556,14 +633,15 @@ bool pieceStillFree(const Checker& checker, const sp::PathPiece& p) {
 
 }  // namespace
 
-bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t) const {
+bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t,
+                                     const std::vector<sp::CircleObstacle>& circles) const {
   // The rest of the motion is exactly the rest of the blended path (lines and certified arcs):
   // the arm follows trajectory.path() at every instant, not the chords between samples.
-  const auto checker = sp::makeCollisionChecker(planner_.obstacleMapAsIs());
+  const CircleListChecker checker(params_.planner.robot, planner_.obstacleMapAsIs().options().clearance, circles);
   const sp::Trajectory<>& traj = active.trajectory;
   const sp::BlendedPath<>& path = traj.path();
   const auto& knots = traj.knots();
-  if (path.size() == 0 || knots.size() < 2) return planner_.obstacleMapAsIs().configurationFree(path.goal());
+  if (path.size() == 0 || knots.size() < 2) return checker.segmentFree(path.goal(), path.goal());
   // Path parameter reached at time t (the time law of Trajectory::evaluate).
   double s = path.length();
   if (t < traj.duration()) {
@@ -582,24 +660,43 @@ bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t) c
   return true;
 }
 
-void PlannerRos::checkActiveTrajectoryLocked() {
-  if (!params_.replan || !active_.running) return;
+void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::CircleObstacle>& previous) {
+  // Only a trajectory that executes (simulated) or is assumed to be followed can be blocked.
+  const bool follows = params_.execute || params_.assume_trajectory_followed;
+  if (!params_.replan || !active_.running || !follows) return;
   const ros::SteadyTime now = ros::SteadyTime::now();
   const double t = (now - active_.start).toSec();
   if (t >= active_.trajectory.duration()) {
-    if (params_.execute) rest_ = active_.trajectory.path().goal();
+    rest_ = active_.trajectory.path().goal();
     active_.running = false;
     return;
   }
-  if (remainingMotionFree(active_, t)) return;
+  // The trajectory is free of every circle it was planned against and of every circle an
+  // earlier update checked, so only circles new in this update can block it; of those, only
+  // the ones the arm can reach (every arm point is within max(L1 + r1, L1 + L2 + r2) of the base).
+  const sp::Robot& robot = params_.planner.robot;
+  const double reach = std::max(robot.link_length[0] + robot.link_radius[0],
+                                robot.link_length[0] + robot.link_length[1] + robot.link_radius[1]) +
+                       planner_.obstacleMapAsIs().options().clearance + 1e-3;  // 1 mm beyond any extra margin used
+  auto key = [](const sp::CircleObstacle& c) { return std::make_tuple(c.x, c.y, c.radius); };
+  std::vector<std::tuple<double, double, double>> known;
+  known.reserve(previous.size());
+  for (const sp::CircleObstacle& c : previous) known.push_back(key(c));
+  std::sort(known.begin(), known.end());
+  std::vector<sp::CircleObstacle> fresh;
+  for (const sp::CircleObstacle& c : obstacles_)
+    if (std::hypot(c.x, c.y) - c.radius <= reach && !std::binary_search(known.begin(), known.end(), key(c)))
+      fresh.push_back(c);
+  if (fresh.empty() || remainingMotionFree(active_, t, fresh)) return;
 
   // Stop where the arm is, then plan from there to the same goal.
   const sp::JointVector here = active_.trajectory.evaluate(t).q;
   active_.running = false;
-  if (params_.execute) rest_ = here;
+  rest_ = here;
   sp::JointVector start = here;
   if (!params_.execute && have_joint_state_) start = joint_state_;
-  const PlanOutcome plan = planLocked(start, active_.goal);
+  Deadline deadline = Deadline::after(Clock::now(), params_.planning_timeout);
+  const PlanOutcome plan = planLocked(start, active_.goal, deadline.predicate());
   if (plan.status != sp::Status::kOk) {
     ROS_ERROR_STREAM("scara_planner: new obstacles block the trajectory being executed; stopped at ("
                      << here.x() << ", " << here.y() << ") rad; replanning failed: "
@@ -641,23 +738,32 @@ void PlannerRos::executionTimerCallback(const ros::SteadyTimerEvent&) {
 }
 
 void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
-  visualization_msgs::MarkerArray markers;
   nav_msgs::OccupancyGrid grid;
+  std::shared_ptr<const std::vector<visualization_msgs::Marker>> obstacle_markers;
+  sp::Trajectory<> trajectory;
+  std::vector<std::uint32_t> cells;
+  const ros::Time stamp = ros::Time::now();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!visualization_dirty_) return;
     visualization_dirty_ = false;
-    const ros::Time stamp = ros::Time::now();
-    SceneView scene;
-    scene.robot = &params_.planner.robot;
-    scene.obstacles = &obstacles_;
-    scene.trajectory = &shown_trajectory_;
-    scene.cell_ids = &shown_cells_;
-    scene.grid = &planner_.grid();
-    markers = makeMarkers(scene, params_.style, params_.base_frame, stamp);
+    // Built once per obstacle set, not on every plan.
+    if (!obstacle_markers_)
+      obstacle_markers_ = std::make_shared<const std::vector<visualization_msgs::Marker>>(
+          obstacleMarkers(obstacles_, params_.style, params_.base_frame, stamp));
+    obstacle_markers = obstacle_markers_;
+    trajectory = shown_trajectory_;
+    cells = shown_cells_;
     grid = cspaceToOccupancyGrid(planner_.obstacles(), shown_cells_, params_.style.cspace, params_.base_frame, stamp);
   }
-  markers_pub_.publish(markers);
+  // The message itself is put together without the planner's lock.
+  SceneView scene;
+  scene.robot = &params_.planner.robot;
+  scene.obstacle_markers = obstacle_markers.get();
+  scene.trajectory = &trajectory;
+  scene.cell_ids = &cells;
+  scene.grid = &planner_.grid();  // fixed after configure
+  markers_pub_.publish(makeMarkers(scene, params_.style, params_.base_frame, stamp));
   cspace_pub_.publish(grid);
 }
 

@@ -34,10 +34,13 @@ struct NodeParameters {
   sp::JointLimits limits;                  ///< from max_velocity_deg_s, max_acceleration_deg_s2
   std::string base_frame = "base_link";
   bool execute = false;
+  /// Without joint_states (and execute false), the last published trajectory stands in for the
+  /// arm's configuration, and new obstacles that block it stop it and trigger a replan.
+  bool assume_trajectory_followed = false;
   bool replan = true;
   double execution_rate = 50.0;            ///< Hz
   double sample_period = 0.004;            ///< s, spacing of the published trajectory points
-  double planning_timeout = 1.0;           ///< s
+  double planning_timeout = 1.0;           ///< s, bounds the whole plan (search to publishing)
   std::size_t max_obstacles = 10000;
   double transform_timeout = 0.05;         ///< s
   double visualization_rate = 10.0;        ///< Hz
@@ -62,6 +65,7 @@ class PlannerRos {
   /// The trajectory last sent out, and when it started.
   struct ActiveTrajectory {
     bool running = false;
+    bool published = false;  ///< a trajectory (or a stop) has been published since start-up
     sp::Trajectory<> trajectory;
     ros::SteadyTime start;
     sp::JointVector goal{0.0, 0.0};
@@ -86,21 +90,24 @@ class PlannerRos {
 
   // The functions below expect mutex_ to be held.
   sp::Status applyObstacles(const std::vector<sp::CircleObstacle>& circles);
-  /// Plans start -> goal on the grid and runs the core trajectory layer on the path.
-  PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal);
+  /// Plans start -> goal on the grid and runs the core trajectory layer on the path; `stop`
+  /// (the planning_timeout) ends any stage with kStopped and a detail naming the stage.
+  PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal, const sp::StopPredicate& stop);
   /// Plans to the best IK solution of a Cartesian goal.
   /// (chooseCartesianGoals, then every valid solution of the wanted elbow is planned and the
   /// fastest trajectory kept, as scara_plan does).
   PlanOutcome planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal, ElbowChoice elbow,
-                                   sp::JointVector* goal_q);
+                                   const sp::StopPredicate& stop, sp::JointVector* goal_q);
   /// The samples of a trajectory (every sample_period, the last one at the goal) as a message.
   trajectory_msgs::JointTrajectory trajectoryMessage(const sp::Trajectory<>& trajectory) const;
   bool currentConfigurationLocked(const ros::SteadyTime& now, sp::JointVector* q) const;
   void startTrajectoryLocked(const PlanOutcome& plan, const sp::JointVector& goal, const ros::SteadyTime& now,
                              const trajectory_msgs::JointTrajectory& msg);
-  /// After an obstacle update: stop and replan when the rest of the active trajectory collides.
-  void checkActiveTrajectoryLocked();
-  bool remainingMotionFree(const ActiveTrajectory& active, double t) const;
+  /// After an obstacle update: stop and replan when the rest of the active trajectory collides
+  /// (only while it executes, or is assumed to). Only circles not in `previous` (the set the
+  /// trajectory is already known to be free of) and within the arm's reach are checked.
+  void checkActiveTrajectoryLocked(const std::vector<sp::CircleObstacle>& previous);
+  bool remainingMotionFree(const ActiveTrajectory& active, double t, const std::vector<sp::CircleObstacle>& circles) const;
   void logRejected(const std::string& what);
 
   bool ok_ = false;
@@ -120,12 +127,13 @@ class PlannerRos {
   std::vector<sp::ObstacleId> obstacle_ids_;
   std_msgs::Header obstacles_header_;
   ActiveTrajectory active_;
-  sp::JointVector rest_{0.0, 0.0};               ///< simulated configuration when not moving
+  sp::JointVector rest_{0.0, 0.0};  ///< configuration when not moving: simulated (execute) or assumed
   bool have_joint_state_ = false;
   sp::JointVector joint_state_{0.0, 0.0};
   sp::Trajectory<> shown_trajectory_;            ///< the last plan, for the markers
   std::vector<std::uint32_t> shown_cells_;
   bool visualization_dirty_ = true;
+  std::shared_ptr<const std::vector<visualization_msgs::Marker>> obstacle_markers_;  ///< null: rebuild
 
   std::mutex log_mutex_;
   ros::SteadyTime last_log_;

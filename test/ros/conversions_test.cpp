@@ -1,6 +1,7 @@
 // Tier 1: the ROS layer's converters, markers and its use of the core trajectory pipeline, without a master.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -265,6 +266,59 @@ TEST(CorePipeline, BadLimitsFailInTimeParameterisation) {
   EXPECT_EQ(sp::validate(bad), sp::Status::kInvalidArgument);
 }
 
+namespace {
+/// A stop predicate that fires from its `fire_at`-th poll on (0 = the first), counting polls.
+struct CountingStop {
+  std::size_t fire_at = 0, polls = 0;
+  static bool fn(void* ctx) {
+    auto* c = static_cast<CountingStop*>(ctx);
+    return c->polls++ >= c->fire_at;
+  }
+};
+}  // namespace
+
+// planning_timeout inside the trajectory layer: a stop at any poll ends smoothPath with kStopped
+// and the stage it came in; every stage can be the one; a stop that never fires changes nothing.
+TEST(CorePipeline, AStopEndsTheStageItComesIn) {
+  sp::PlannerConfig cfg;
+  sp::Planner<> planner;
+  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
+  const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
+  ASSERT_EQ(planner.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  sp::PathResult<> path;
+  ASSERT_EQ(planner.plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
+                         sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &path),
+            sp::Status::kOk);
+  sp::SmoothedPath plain;
+  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &plain);
+  ASSERT_EQ(plain.status, sp::Status::kOk);
+
+  const std::vector<std::string> order{"shortening", "blending", "time parameterisation"};
+  std::set<std::string> seen;
+  std::size_t last_stage = 0, fire_at = 0;
+  for (;; ++fire_at) {
+    ASSERT_LT(fire_at, 100000u) << "the stop was never polled to the end";
+    CountingStop counter{fire_at, 0};
+    sp::SmoothedPath sm;
+    sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm, sp::StopPredicate{&CountingStop::fn, &counter});
+    if (sm.status == sp::Status::kOk) {
+      EXPECT_EQ(sm.trajectory.duration(), plain.trajectory.duration());
+      EXPECT_EQ(sm.smoothed.size(), plain.smoothed.size());
+      break;
+    }
+    ASSERT_EQ(sm.status, sp::Status::kStopped) << "fire_at " << fire_at;
+    const auto stage = std::find(order.begin(), order.end(), sm.failed_stage);
+    ASSERT_NE(stage, order.end()) << sm.failed_stage;
+    const std::size_t k = static_cast<std::size_t>(stage - order.begin());
+    EXPECT_GE(k, last_stage) << "fire_at " << fire_at;  // later stops come in later stages
+    last_stage = k;
+    seen.insert(sm.failed_stage);
+  }
+  EXPECT_EQ(seen.size(), 3u) << "a stage that never polls the stop";
+  std::printf("trajectory layer on the reference path: %zu polls of the stop predicate\n", fire_at);
+  EXPECT_GT(fire_at, plain.shortcut_stats.checks);  // at least one poll per motion check
+}
+
 // ---- the plan service's answer: sampled while serialised, a PlanResponse on the wire -------
 
 namespace {
@@ -281,6 +335,7 @@ void fullReply(const sp::Trajectory<>& tr, double period, spr::PlanReply* reply,
   f.message = "ok: a message with some text";
   f.cell_ids = {1, 42, 1600};
   f.planning_time = 1.25e-5;
+  f.total_planning_time = 3.5e-4;  // a value of its own: a field written out of place fails
   f.obstacles_header.seq = 7;
   f.obstacles_header.stamp = ros::Time(4242, 17);
   f.obstacles_header.frame_id = "world";
@@ -432,4 +487,47 @@ TEST(Markers, ShowObstaclesArmTraceAndPath) {
       EXPECT_NEAR(m.points.back().y, y, 1e-12);
     }
   }
+}
+
+// Many obstacles: at most max_obstacle_markers cylinders, the ones nearest to the base, each
+// with its circle's 0-based index as id; a text marker says how many are left out; a cached
+// copy gives the same markers with the new stamp.
+TEST(Markers, ManyObstaclesDrawTheNearestAndSayHowManyAreNot) {
+  std::vector<sp::CircleObstacle> circles;
+  for (int i = 0; i < 5000; ++i) {
+    const double a = 0.37 * i, rho = 0.1 + 0.9 * ((i * 7919) % 5000) / 5000.0;
+    circles.push_back({rho * std::cos(a), rho * std::sin(a), 0.005});
+  }
+  spr::MarkerStyle style;
+  style.max_obstacle_markers = 2000;
+  const auto markers = spr::obstacleMarkers(circles, style, "base", ros::Time(3.0));
+  ASSERT_EQ(markers.size(), 2001u);
+  std::set<int> drawn;
+  double farthest_drawn = 0.0;
+  for (const auto& m : markers) {
+    if (m.ns != "obstacles") continue;
+    ASSERT_EQ(m.type, visualization_msgs::Marker::CYLINDER);
+    const sp::CircleObstacle& c = circles.at(static_cast<std::size_t>(m.id));
+    EXPECT_EQ(m.pose.position.x, c.x);
+    EXPECT_EQ(m.pose.position.y, c.y);
+    drawn.insert(m.id);
+    farthest_drawn = std::max(farthest_drawn, std::hypot(c.x, c.y));
+  }
+  ASSERT_EQ(drawn.size(), 2000u);
+  for (std::size_t i = 0; i < circles.size(); ++i)
+    if (!drawn.count(static_cast<int>(i))) EXPECT_GE(std::hypot(circles[i].x, circles[i].y), farthest_drawn) << i;
+  EXPECT_EQ(markers.back().ns, "obstacles_not_drawn");
+  EXPECT_NE(markers.back().text.find("3000 of 5000 obstacles not drawn"), std::string::npos) << markers.back().text;
+
+  spr::SceneView scene;
+  scene.obstacle_markers = &markers;
+  const auto array = spr::makeMarkers(scene, style, "base", ros::Time(4.0));
+  ASSERT_EQ(array.markers.size(), markers.size() + 1);
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    EXPECT_EQ(array.markers[i + 1].id, markers[i].id);
+    EXPECT_EQ(array.markers[i + 1].ns, markers[i].ns);
+    EXPECT_EQ(array.markers[i + 1].header.stamp, ros::Time(4.0));
+  }
+  style.max_obstacle_markers = 10000;  // all drawn: no text
+  EXPECT_EQ(spr::obstacleMarkers(circles, style, "base", ros::Time(3.0)).size(), 5000u);
 }
