@@ -7,8 +7,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(SCARA_PLANNER_BUILD_ROS AUTO CACHE STRING "Build the ROS 1 node: ON, OFF or AUTO (when catkin is found)")
+set(_scara_ros OFF)
+if(SCARA_PLANNER_BUILD_ROS STREQUAL "AUTO")
+  find_package(catkin QUIET)
+  if(catkin_FOUND)
+    set(_scara_ros ON)
+  endif()
+elseif(SCARA_PLANNER_BUILD_ROS)
+  set(_scara_ros ON)
+endif()
 option(SCARA_PLANNER_BUILD_TOOLS "Build the scara_plan command-line program" ON)
-option(SCARA_PLANNER_BUILD_TESTS "Build the tests" ON)
+# In a ROS workspace (catkin_make, colcon build) the package's tests are the ROS ones (built by
+# the `tests` target, run by `catkin_make run_tests` / `colcon test`, switched by
+# CATKIN_ENABLE_TESTING); the core's and the CLI's suites are only built there when asked for
+# with -DSCARA_PLANNER_BUILD_TESTS=ON. scripts/run_tests.sh runs them in a plain CMake build.
+if(_scara_ros)
+  option(SCARA_PLANNER_BUILD_TESTS "Build the core's and the CLI's test suites" OFF)
+else()
+  option(SCARA_PLANNER_BUILD_TESTS "Build the core's and the CLI's test suites" ON)
+endif()
 option(SCARA_PLANNER_BUILD_BENCH "Build the benchmark (needs Boost.Graph and OMPL)" OFF)
 option(SCARA_PLANNER_SANITIZE "Build tests and tools with AddressSanitizer + UBSan" OFF)
 option(SCARA_PLANNER_FUZZ "Build libFuzzer targets (needs clang)" OFF)
@@ -40,15 +57,6 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # ROS 1 (catkin) part: messages, node, rostests. Must come before targets that catkin wraps.
-set(_scara_ros OFF)
-if(SCARA_PLANNER_BUILD_ROS STREQUAL "AUTO")
-  find_package(catkin QUIET)
-  if(catkin_FOUND)
-    set(_scara_ros ON)
-  endif()
-elseif(SCARA_PLANNER_BUILD_ROS)
-  set(_scara_ros ON)
-endif()
 if(_scara_ros AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
   include(cmake/ros.cmake)
 endif()

@@ -38,3 +38,8 @@ target_compile_options(cspace_hash PRIVATE -Wall -Wextra)
 add_executable(trajectory_hash trajectory_hash.cpp)
 target_link_libraries(trajectory_hash PRIVATE scara_planner_tools)
 target_compile_options(trajectory_hash PRIVATE -Wall -Wextra)
+
+# The node's whole plan with 10 000 small circles, phase by phase (bench/README.md).
+add_executable(many_obstacles many_obstacles.cpp)
+target_link_libraries(many_obstacles PRIVATE scara_planner_tools)
+target_compile_options(many_obstacles PRIVATE -Wall -Wextra)

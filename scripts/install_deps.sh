@@ -11,6 +11,9 @@ ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-t
      python3-colcon-package-selection python3-colcon-parallel-executor python3-rostest rosbash
      python3-trajectory-msgs python3-visualization-msgs python3-sensor-msgs python3-nav-msgs
      python3-geometry-msgs python3-std-msgs libtf2-ros-dev ros-robot-state-publisher
+     # what the README's commands decode through Python: `rostopic echo /tf` (tf2_msgs),
+     # /rosout (rosgraph_msgs), `rosservice call /plan`
+     python3-tf2-msgs python3-rosgraph-msgs python3-rostopic python3-rosservice
      rviz xvfb imagemagick libgl1-mesa-dri)
 extra=(libboost-graph-dev libompl-dev clang libclang-rt-14-dev)
 # Figures: scripts/screenshot_index.sh (headless Chromium), scripts/render_figures.sh (SVG -> PNG).

@@ -1,8 +1,11 @@
 // Benchmark: round trip of the `plan` service on the reference case (MR-401-600, K1 and K2,
 // cell 1 -> cell 1600) from a C++ client over a persistent connection, dry_run so that nothing
-// is published. Prints median/min/max in milliseconds; a benchmark, so the only assertion is
-// that every call succeeds. Run: rostest scara_planner plan_service_bench.test, or against a
-// running node: rosrun scara_planner scara_planner_plan_service_bench [--calls N].
+// is published; then the same with K1 and K2 made of 10 000 circles of radius 5 mm
+// (bench/many_circles.hpp). Prints median/min/max in milliseconds, and the node's own
+// planning_time (search) and total_planning_time (whole plan); a benchmark, so the only
+// assertion is that every call succeeds. Run: rostest scara_planner plan_service_bench.test,
+// or against a running node: rosrun scara_planner scara_planner_plan_service_bench
+// [--calls N] [--many-calls N] (the 10 000-circle case needs planning_timeout above its whole plan).
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <scara_planner/CircleObstacles.h>
@@ -15,8 +18,11 @@
 #include <cstring>
 #include <vector>
 
+#include "many_circles.hpp"
+
 namespace {
 int g_calls = 1000;
+int g_many_calls = 50;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void report(const char* what, std::vector<double> ms) {
@@ -66,7 +72,7 @@ TEST(PlanServiceBench, ReferenceCaseRoundTrip) {
     planning.push_back(srv.response.planning_time * 1e3);
   }
   report("round trip (persistent connection)", round_trip);
-  report("core planning time inside the node", planning);
+  report("core planning time inside the node", planning);  // planning_time: the search (label read by scripts/run_bench.sh)
 
   // A fresh connection per call, as `rosservice call` or a non-persistent client does.
   std::vector<double> fresh;
@@ -79,11 +85,60 @@ TEST(PlanServiceBench, ReferenceCaseRoundTrip) {
   report("round trip (new connection per call)", fresh);
 }
 
+TEST(PlanServiceBench, TenThousandCirclesRoundTrip) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<scara_planner::CircleObstacles>("obstacles", 1, true);
+  ASSERT_TRUE(ros::service::waitForService("plan", ros::Duration(30.0)));
+  scara_planner::CircleObstacles obstacles;
+  obstacles.header.stamp = ros::Time(4243, 0);
+  for (const auto& c : many_circles::fillDiscs(many_circles::referenceDiscs(), 10000, 0.005, 22)) {
+    scara_planner::Circle m;
+    m.x = c.x;
+    m.y = c.y;
+    m.radius = c.radius;
+    obstacles.circles.push_back(m);
+  }
+  pub.publish(obstacles);
+  ros::ServiceClient client = nh.serviceClient<scara_planner::Plan>("plan", /*persistent=*/true);
+  scara_planner::Plan srv;
+  srv.request.start = {-117 * kDeg, -117 * kDeg};
+  srv.request.goal = {117 * kDeg, 117 * kDeg};
+  srv.request.dry_run = true;
+  std::vector<double> first;
+  for (int i = 0; i < 500; ++i) {  // until the node has the obstacles; the first plan on them is timed
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(client.call(srv));
+    if (srv.response.obstacles_header.stamp == obstacles.header.stamp) {
+      first.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      break;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(srv.response.obstacles_header.stamp, obstacles.header.stamp);
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  std::printf("plan_service_bench: 10 000 circles: first plan after the obstacles arrived %.3f ms (search %.3f ms, "
+              "whole plan %.3f ms)\n",
+              first.front(), srv.response.planning_time * 1e3, srv.response.total_planning_time * 1e3);
+  std::vector<double> round_trip, planning, total;
+  for (int i = 0; i < g_many_calls; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(client.call(srv));
+    round_trip.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    planning.push_back(srv.response.planning_time * 1e3);
+    total.push_back(srv.response.total_planning_time * 1e3);
+  }
+  report("10 000 circles: round trip (persistent connection)", round_trip);
+  report("10 000 circles: search inside the node (planning_time)", planning);
+  report("10 000 circles: whole plan inside the node (total_planning_time)", total);
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "plan_service_bench", ros::init_options::AnonymousName);
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--calls") == 0) g_calls = std::max(1, std::atoi(argv[i + 1]));
+    else if (std::strcmp(argv[i], "--many-calls") == 0) g_many_calls = std::max(1, std::atoi(argv[i + 1]));
   ros::AsyncSpinner spinner(1);
   spinner.start();
   const int rc = RUN_ALL_TESTS();

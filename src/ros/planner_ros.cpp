@@ -64,6 +64,12 @@ struct Deadline {
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// The detail of a kStopped answer: why, and the stage the stop was noticed in.
+std::string stopDetail(double timeout, const std::string& stage) {
+  if (!ros::ok()) return "the node is shutting down (in " + stage + ")";
+  return "planning_timeout of " + str(timeout) + " s elapsed in " + stage;
+}
+
 /// The circles of a set, for a collision check against only some of the map's circles (the
 /// checker concept of shortenPath, blendPath, pieceFree and minimumClearance).
 class CircleListChecker {
@@ -404,7 +410,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
       out.detail = std::to_string(path_.reachable_cells) + " cells reachable from start cell " +
                    std::to_string(path_.start_cell) + ", goal cell " + std::to_string(path_.goal_cell);
     else if (out.status == sp::Status::kStopped)
-      out.detail = "planning_timeout of " + str(params_.planning_timeout) + " s elapsed in the grid search";
+      out.detail = stopDetail(params_.planning_timeout, "the grid search");
     else if (out.status == sp::Status::kBudgetExhausted)
       out.detail = "max_expansions = " + std::to_string(params_.planner.search.max_expansions);
     else if (out.status == sp::Status::kStartCellBlocked)
@@ -418,7 +424,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   sp::smoothPath(planner_.obstacleMapAsIs(), path_.waypoints, params_.limits, &smoothed, stop);
   if (smoothed.status == sp::Status::kStopped) {
     out.status = smoothed.status;
-    out.detail = "planning_timeout of " + str(params_.planning_timeout) + " s elapsed in " + smoothed.failed_stage;
+    out.detail = stopDetail(params_.planning_timeout, smoothed.failed_stage);
     return out;
   }
   if (smoothed.status != sp::Status::kOk) {
@@ -518,6 +524,9 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
     return true;  // the service call itself succeeded; the answer says why planning did not
   };
   auto fail = [&answer](sp::Status s, const std::string& detail) {
+    // The core's sentence for kStopped speaks of the search; the detail names the real stage.
+    if (s == sp::Status::kStopped && !detail.empty())
+      return answer(false, errorCodeOf(s), std::string(sp::toKey(s)) + ": " + detail);
     return answer(false, errorCodeOf(s), errorMessage(s, detail));
   };
 
@@ -590,8 +599,8 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
     if (stop()) {
       reply.sampled = false;
       res.cell_ids.clear();
-      return fail(sp::Status::kStopped, "planning_timeout of " + str(params_.planning_timeout) +
-                                            " s elapsed in sampling the trajectory for planned_trajectory");
+      return fail(sp::Status::kStopped,
+                  stopDetail(params_.planning_timeout, "sampling the trajectory for planned_trajectory"));
     }
     startTrajectoryLocked(plan, goal, now, msg);
   }

@@ -290,6 +290,8 @@ TEST_F(PlannerNode, BudgetExhaustedAndStopped) {
   srv = jointRequest({-117 * kDeg, -117 * kDeg}, {117 * kDeg, 117 * kDeg});
   ASSERT_TRUE(hurried.call(srv));
   EXPECT_EQ(srv.response.error_code, PlanResponse::STOPPED) << srv.response.message;
+  EXPECT_EQ(srv.response.message, "stopped: planning_timeout of 1e-06 s elapsed in the grid search");
+  EXPECT_GE(srv.response.total_planning_time, srv.response.planning_time);
 }
 
 TEST_F(PlannerNode, InvalidParametersKeepTheNodeFromStarting) {
