@@ -5,7 +5,8 @@
 # (<ws>-catkin): `catkin_make`, `catkin_make run_tests`, and its results must count as many
 # test cases as colcon's (catkin skips gtests without a word when libgtest-dev is missing).
 # Prints the test counts; exits non-zero on any failure or when no test ran.
-# Usage: scripts/run_ros_tests.sh [workspace_dir]    (default: a new mktemp -d directory)
+# Usage: scripts/run_ros_tests.sh [workspace_dir]    (default: a new mktemp -d directory; outside
+#        this source tree, as is <workspace_dir>-catkin)
 # Env:   SCARA_ROS_CORE_TESTS=ON  also build and run the core's own test suites in the workspaces.
 #        SCARA_ROS_CATKIN=OFF     skip the catkin_make workspace (colcon only).
 set -eo pipefail
@@ -13,6 +14,14 @@ export PATH=/usr/bin:$PATH  # Debian's python3 with catkin_pkg, not a pyenv shim
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ws="${1:-$(mktemp -d /tmp/scara_ros_ws.XXXXXX)}"
 mkdir -p "$ws/src"
+ws="$(cd "$ws" && pwd)"
+# rostest and roslaunch look for test files and nodes by walking the package's source tree
+# following symlinks (roslib.packages), so a workspace inside this tree (its src/ links back
+# here) makes that walk loop, and two such workspaces make it run for hours.
+case "$ws/" in
+  "$repo"/*) echo "error: the workspace $ws is inside the source tree $repo; give one outside it" >&2
+             echo "ROS: 0 passed, 1 failed"; exit 2 ;;
+esac
 ln -sfn "$repo" "$ws/src/scara_planner"
 export ROS_LOG_DIR="$ws/log/ros"
 export ROS_HOME="$ws/ros_home"
