@@ -267,6 +267,16 @@ TEST(CorePipeline, BadLimitsFailInTimeParameterisation) {
 }
 
 namespace {
+/// The reference case's grid path (K1, K2, cell 1 -> cell 1600 at 6 deg) on `planner`.
+void planReference(sp::Planner<>* planner, sp::PathResult<>* path) {
+  ASSERT_EQ(planner->configure(sp::PlannerConfig{}), sp::Status::kOk);
+  const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
+  ASSERT_EQ(planner->setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  ASSERT_EQ(planner->plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
+                          sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), path),
+            sp::Status::kOk);
+}
+
 /// A stop predicate that fires from its `fire_at`-th poll on (0 = the first), counting polls.
 struct CountingStop {
   std::size_t fire_at = 0, polls = 0;
@@ -280,15 +290,10 @@ struct CountingStop {
 // planning_timeout inside the trajectory layer: a stop at any poll ends smoothPath with kStopped
 // and the stage it came in; every stage can be the one; a stop that never fires changes nothing.
 TEST(CorePipeline, AStopEndsTheStageItComesIn) {
-  sp::PlannerConfig cfg;
   sp::Planner<> planner;
-  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
-  const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
-  ASSERT_EQ(planner.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
   sp::PathResult<> path;
-  ASSERT_EQ(planner.plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
-                         sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &path),
-            sp::Status::kOk);
+  planReference(&planner, &path);
+  if (HasFatalFailure()) return;
   sp::SmoothedPath plain;
   sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &plain);
   ASSERT_EQ(plain.status, sp::Status::kOk);
@@ -350,15 +355,10 @@ void fullReply(const sp::Trajectory<>& tr, double period, spr::PlanReply* reply,
 }  // namespace
 
 TEST(PlanReply, SerialisesToTheBytesOfThePlanResponseMessage) {
-  sp::PlannerConfig cfg;
   sp::Planner<> planner;
-  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
-  const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
-  ASSERT_EQ(planner.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
   sp::PathResult<> path;
-  ASSERT_EQ(planner.plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
-                         sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &path),
-            sp::Status::kOk);
+  planReference(&planner, &path);
+  if (HasFatalFailure()) return;
   sp::SmoothedPath sm;
   sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
   ASSERT_EQ(sm.status, sp::Status::kOk) << sm.failed_stage;
