@@ -45,3 +45,7 @@ add_executable(bench_workcell bench_workcell.cpp)
 target_include_directories(bench_workcell PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(bench_workcell PRIVATE scara_planner::core ${OMPL_LIBRARIES})
 target_compile_options(bench_workcell PRIVATE -Wall -Wextra)
+# The node's whole plan with 10 000 small circles, phase by phase (bench/README.md).
+add_executable(many_obstacles many_obstacles.cpp)
+target_link_libraries(many_obstacles PRIVATE scara_planner_tools)
+target_compile_options(many_obstacles PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace scara_planner_ros {
 
@@ -67,6 +68,88 @@ std::vector<std::array<std::size_t, 3>> triangulate(const sp::Point2* v, std::si
 
 }  // namespace
 
+std::vector<visualization_msgs::Marker> obstacleMarkers(const std::vector<sp::Shape>& obstacles,
+                                                        const MarkerStyle& style, const std::string& frame_id,
+                                                        const ros::Time& stamp) {
+  // The ones nearest to the base (those the arm can meet) first, when not all are drawn; the
+  // fence (unbounded) counts as nearest.
+  std::vector<double> near(obstacles.size());
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    bool bounded = true;
+    const sp::CircleObstacle c = sp::boundingCircle(obstacles[i], &bounded);
+    near[i] = bounded ? std::hypot(c.x, c.y) - c.radius : -1.0;
+  }
+  std::vector<std::size_t> order(obstacles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t n = std::min(obstacles.size(), style.max_obstacle_markers);
+  auto nearer = [&near](std::size_t a, std::size_t b) { return near[a] < near[b] || (near[a] == near[b] && a < b); };
+  if (n < order.size()) {
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(), nearer);
+    order.resize(n);
+    std::sort(order.begin(), order.end());
+  }
+  std::vector<visualization_msgs::Marker> out;
+  out.reserve(n + 1);
+  for (std::size_t i : order) {
+    const sp::Shape& shape = obstacles[i];
+    const double height = std::isfinite(shape.height) ? shape.height : style.obstacle_height;
+    if (shape.keepIn()) {
+      auto m = base("keep_in", static_cast<int>(i), visualization_msgs::Marker::LINE_STRIP, frame_id, stamp);
+      m.scale.x = 0.01;
+      for (std::size_t k = 0; k <= shape.vertex_count; ++k)
+        m.points.push_back(point(shape.vertices[k % shape.vertex_count], 0.005));
+      m.color.r = 0.95f;
+      m.color.g = 0.75f;
+      m.color.b = 0.1f;
+      out.push_back(m);
+      continue;
+    }
+    if (shape.isPolygon()) {
+      // A prism: the walls and the top, as one triangle list.
+      auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::TRIANGLE_LIST, frame_id, stamp);
+      const sp::Point2* v = shape.vertices.data();
+      const std::size_t nv = shape.vertex_count;
+      for (std::size_t k = 0; k < nv; ++k) {
+        const sp::Point2& a = v[k];
+        const sp::Point2& b = v[(k + 1) % nv];
+        for (const geometry_msgs::Point& p : {point(a, 0.0), point(b, 0.0), point(b, height), point(a, 0.0),
+                                              point(b, height), point(a, height)})
+          m.points.push_back(p);
+      }
+      for (const auto& t : triangulate(v, nv))
+        for (std::size_t k : t) m.points.push_back(point(v[k], height));
+      m.color.r = 0.85f;
+      m.color.g = 0.25f;
+      m.color.b = 0.2f;
+      m.color.a = 0.8f;
+      out.push_back(m);
+      continue;
+    }
+    const sp::CircleObstacle& c = shape.circle;
+    auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, frame_id, stamp);
+    m.pose.position.x = c.x;
+    m.pose.position.y = c.y;
+    m.pose.position.z = 0.5 * height;
+    // RViz does not draw a zero-size cylinder; a point obstacle still shows as a thin post.
+    m.scale.x = m.scale.y = std::max(2.0 * c.radius, 0.005);
+    m.scale.z = height;
+    m.color.r = 0.85f;
+    m.color.g = 0.25f;
+    m.color.b = 0.2f;
+    m.color.a = 0.8f;
+    out.push_back(m);
+  }
+  if (n < obstacles.size()) {
+    auto text = base("obstacles_not_drawn", 0, visualization_msgs::Marker::TEXT_VIEW_FACING, frame_id, stamp);
+    text.pose.position.z = style.obstacle_height + 0.1;
+    text.scale.x = text.scale.y = text.scale.z = 0.05;
+    text.text = std::to_string(obstacles.size() - n) + " of " + std::to_string(obstacles.size()) +
+                " obstacles not drawn (max_obstacle_markers " + std::to_string(style.max_obstacle_markers) + ")";
+    out.push_back(text);
+  }
+  return out;
+}
+
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
                                             const std::string& frame_id, const ros::Time& stamp) {
   visualization_msgs::MarkerArray out;
@@ -74,57 +157,12 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
   clear.action = visualization_msgs::Marker::DELETEALL;
   out.markers.push_back(clear);
 
-  if (scene.obstacles) {
-    const std::size_t n = std::min(scene.obstacles->size(), style.max_obstacle_markers);
-    for (std::size_t i = 0; i < n; ++i) {
-      const sp::Shape& shape = (*scene.obstacles)[i];
-      const double height = std::isfinite(shape.height) ? shape.height : style.obstacle_height;
-      if (shape.keepIn()) {
-        auto m = base("keep_in", static_cast<int>(i), visualization_msgs::Marker::LINE_STRIP, frame_id, stamp);
-        m.scale.x = 0.01;
-        for (std::size_t k = 0; k <= shape.vertex_count; ++k)
-          m.points.push_back(point(shape.vertices[k % shape.vertex_count], 0.005));
-        m.color.r = 0.95f;
-        m.color.g = 0.75f;
-        m.color.b = 0.1f;
-        out.markers.push_back(m);
-        continue;
-      }
-      if (shape.isPolygon()) {
-        // A prism: the walls and the top, as one triangle list.
-        auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::TRIANGLE_LIST, frame_id, stamp);
-        const sp::Point2* v = shape.vertices.data();
-        const std::size_t nv = shape.vertex_count;
-        for (std::size_t k = 0; k < nv; ++k) {
-          const sp::Point2& a = v[k];
-          const sp::Point2& b = v[(k + 1) % nv];
-          for (const geometry_msgs::Point& p : {point(a, 0.0), point(b, 0.0), point(b, height), point(a, 0.0),
-                                                point(b, height), point(a, height)})
-            m.points.push_back(p);
-        }
-        for (const auto& t : triangulate(v, nv))
-          for (std::size_t k : t) m.points.push_back(point(v[k], height));
-        m.color.r = 0.85f;
-        m.color.g = 0.25f;
-        m.color.b = 0.2f;
-        m.color.a = 0.8f;
-        out.markers.push_back(m);
-        continue;
-      }
-      const sp::CircleObstacle& c = shape.circle;
-      auto m = base("obstacles", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, frame_id, stamp);
-      m.pose.position.x = c.x;
-      m.pose.position.y = c.y;
-      m.pose.position.z = 0.5 * height;
-      // RViz does not draw a zero-size cylinder; a point obstacle still shows as a thin post.
-      m.scale.x = m.scale.y = std::max(2.0 * c.radius, 0.005);
-      m.scale.z = height;
-      m.color.r = 0.85f;
-      m.color.g = 0.25f;
-      m.color.b = 0.2f;
-      m.color.a = 0.8f;
-      out.markers.push_back(m);
-    }
+  if (scene.obstacle_markers) {
+    out.markers.insert(out.markers.end(), scene.obstacle_markers->begin(), scene.obstacle_markers->end());
+    for (std::size_t i = 1; i < out.markers.size(); ++i) out.markers[i].header.stamp = stamp;
+  } else if (scene.obstacles) {
+    const auto obstacles = obstacleMarkers(*scene.obstacles, style, frame_id, stamp);
+    out.markers.insert(out.markers.end(), obstacles.begin(), obstacles.end());
   }
 
   if (!scene.trajectory || !scene.robot || scene.trajectory->knots().empty()) return out;
