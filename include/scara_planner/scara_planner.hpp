@@ -15,3 +15,4 @@
 #include "scara_planner/clearance.hpp"
 #include "scara_planner/shortcut.hpp"
 #include "scara_planner/trajectory.hpp"
+#include "scara_planner/stopping.hpp"

@@ -7,3 +7,5 @@ if(TARGET scara_planner_tools)
   scara_add_gtest(cartesian_goal_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cartesian_goal_test.cpp
                   LIBS scara_planner_tools)
 endif()
+# Stopping along the path (stopping.hpp).
+scara_add_gtest(stopping_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stopping_test.cpp)
