@@ -31,6 +31,15 @@ template <std::size_t MaxPieces, std::size_t MaxKnots>
 [[nodiscard]] Status stopAlongPath(const Trajectory<MaxPieces, MaxKnots>& trajectory, double t,
                                    Trajectory<MaxPieces, MaxKnots>* out);
 
+/// `first` then `second` as one trajectory (for a new motion that starts where a stop comes
+/// to rest): the path is first's pieces then second's, the time law first's then second's
+/// shifted by first.duration() (both are at rest at the junction, which becomes a sharp
+/// corner). The result keeps first's limits. Statuses: kOk; kInvalidArgument (second does not
+/// start within 1e-9 rad of first's end, or out is an input); kCapacityExceeded.
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+[[nodiscard]] Status joinAtRest(const Trajectory<MaxPieces, MaxKnots>& first, const Trajectory<MaxPieces, MaxKnots>& second,
+                                Trajectory<MaxPieces, MaxKnots>* out);
+
 /// Path parameter (radians of joint-space arc length) the trajectory has reached at time t,
 /// by the time law of Trajectory::evaluate (clamped to [0, path().length()]).
 template <std::size_t MaxPieces, std::size_t MaxKnots>
@@ -225,6 +234,45 @@ Status stopAlongPath(const Trajectory<MaxPieces, MaxKnots>& trajectory, double t
   last.s = out_path.length();
   last.piece = static_cast<std::uint32_t>(n - 1);
   if (!out_knots.pushBack(last)) return Status::kCapacityExceeded;
+  return Status::kOk;
+}
+
+template <std::size_t MaxPieces, std::size_t MaxKnots>
+Status joinAtRest(const Trajectory<MaxPieces, MaxKnots>& first, const Trajectory<MaxPieces, MaxKnots>& second,
+                  Trajectory<MaxPieces, MaxKnots>* out) {
+  if (out == &first || out == &second) return Status::kInvalidArgument;
+  if (!((first.path().goal() - second.path().start()).norm() <= 1e-9)) return Status::kInvalidArgument;
+  const auto& k1 = first.knots();
+  const auto& k2 = second.knots();
+  if (k2.size() < 2) {  // second is a point: first alone
+    *out = first;
+    return Status::kOk;
+  }
+  if (k1.size() < 2 || first.path().size() == 0) {
+    *out = second;
+    return Status::kOk;
+  }
+  out->setLimits(first.limits());
+  auto& path = out->mutablePath();
+  auto& knots = out->mutableKnots();
+  path.clear(first.path().start(), second.path().goal());
+  knots.clear();
+  for (std::size_t i = 0; i < first.path().size(); ++i)
+    if (!path.append(first.path()[i])) return Status::kCapacityExceeded;
+  const double s_offset = path.length();
+  const auto piece_offset = static_cast<std::uint32_t>(first.path().size());
+  for (std::size_t i = 0; i < second.path().size(); ++i)
+    if (!path.append(second.path()[i])) return Status::kCapacityExceeded;
+  for (std::size_t i = 0; i + 1 < k1.size(); ++i)
+    if (!knots.pushBack(k1[i])) return Status::kCapacityExceeded;
+  const double t_offset = first.duration();
+  for (std::size_t i = 0; i < k2.size(); ++i) {
+    TrajectoryKnot kn = k2[i];
+    kn.t += t_offset;
+    kn.s += s_offset;
+    kn.piece += piece_offset;
+    if (!knots.pushBack(kn)) return Status::kCapacityExceeded;
+  }
   return Status::kOk;
 }
 

@@ -265,5 +265,33 @@ TEST(StoppingTest, FixedStorageStops) {
   EXPECT_EQ(stop.evaluate(stop.duration()).qd.norm(), 0.0);
 }
 
+TEST(StoppingTest, JoinAtRestIsTheStopThenTheNextMotion) {
+  const JointLimits l;
+  const Trajectory<> tr = lineTrajectory(JointVector(0.0, 0.0), JointVector(1.5, 1.0), l);
+  Trajectory<> stop;
+  ASSERT_EQ(stopAlongPath(tr, 0.4 * tr.duration(), &stop), Status::kOk);
+  const Trajectory<> next = lineTrajectory(stop.path().goal(), JointVector(-1.0, 0.5), l);
+  Trajectory<> joined;
+  ASSERT_EQ(joinAtRest(stop, next, &joined), Status::kOk);
+  EXPECT_NEAR(joined.duration(), stop.duration() + next.duration(), 1e-12);
+  EXPECT_EQ(joined.path().size(), stop.path().size() + next.path().size());
+  EXPECT_EQ(joined.path().goal(), next.path().goal());
+  for (int i = 0; i <= 400; ++i) {
+    const double t = joined.duration() * i / 400.0;
+    const TrajectoryState j = joined.evaluate(t);
+    const TrajectoryState ref = t < stop.duration() ? stop.evaluate(t) : next.evaluate(t - stop.duration());
+    EXPECT_LE((j.q - ref.q).norm(), 1e-9) << "t = " << t;
+    EXPECT_LE((j.qd - ref.qd).norm(), 1e-6) << "t = " << t;
+  }
+  // A join needs the second motion to start where the first ends.
+  const Trajectory<> elsewhere = lineTrajectory(JointVector(0.2, 0.0), JointVector(1.0, 1.0), l);
+  EXPECT_EQ(joinAtRest(stop, elsewhere, &joined), Status::kInvalidArgument);
+  // A stop that is a point (at rest) joins as the next motion itself.
+  Trajectory<> point;
+  ASSERT_EQ(stopAlongPath(next, 0.0, &point), Status::kOk);
+  ASSERT_EQ(joinAtRest(point, next, &joined), Status::kOk);
+  EXPECT_EQ(joined.duration(), next.duration());
+}
+
 }  // namespace
 }  // namespace scara_planner
