@@ -31,6 +31,9 @@
   <depend>nav_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <!-- The move_to action (action/MoveTo.action) and its server. -->
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
   <!-- planner.launch: robot model for RViz, optional RViz itself. -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>

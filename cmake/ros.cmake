@@ -4,16 +4,17 @@
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp message_generation std_msgs geometry_msgs sensor_msgs trajectory_msgs visualization_msgs
-  nav_msgs tf2 tf2_ros)
+  nav_msgs tf2 tf2_ros actionlib actionlib_msgs)
 
 add_message_files(DIRECTORY msg FILES Circle.msg CircleObstacles.msg)
 add_service_files(DIRECTORY srv FILES Plan.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs)
+add_action_files(DIRECTORY action FILES MoveTo.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs trajectory_msgs
-                 visualization_msgs nav_msgs tf2 tf2_ros
+                 visualization_msgs nav_msgs tf2 tf2_ros actionlib actionlib_msgs
   DEPENDS EIGEN3)
 
 # The ROS layer: converters, markers and the node class. The trajectories are the core's
@@ -24,7 +25,9 @@ add_library(scara_planner_ros STATIC
   src/ros/conversions.cpp
   src/ros/markers.cpp
   src/ros/plan_reply.cpp
-  src/ros/planner_ros.cpp)
+  src/ros/planner_ros.cpp
+  src/ros/execution.cpp
+  src/ros/move_to_server.cpp)
 target_include_directories(scara_planner_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/ros ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(scara_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 target_link_libraries(scara_planner_ros PUBLIC scara_planner::core ${catkin_LIBRARIES})
@@ -46,6 +49,7 @@ add_dependencies(scara_planner_demo_client ${PROJECT_NAME}_generate_messages_cpp
 install(TARGETS scara_planner_node scara_planner_demo_client
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/move_to.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -58,13 +62,20 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # Tier 2: rostest, a real master and the real node, C++ gtest clients.
-  foreach(t planner_node replan flood)
+  # The move_to action: simulated arm, and the controller back end against a fake controller.
+  add_executable(scara_planner_fake_controller test/ros/fake_controller.cpp)
+  set_target_properties(scara_planner_fake_controller PROPERTIES OUTPUT_NAME fake_controller)
+  target_include_directories(scara_planner_fake_controller SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(scara_planner_fake_controller PRIVATE ${catkin_LIBRARIES})
+
+  foreach(t planner_node replan flood move_to move_to_controller)
     add_rostest_gtest(scara_planner_ros_${t}_test test/ros/${t}.test test/ros/${t}_test.cpp)
     if(TARGET scara_planner_ros_${t}_test)
       target_link_libraries(scara_planner_ros_${t}_test ${catkin_LIBRARIES})
       target_include_directories(scara_planner_ros_${t}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/ros
                                                                      ${catkin_INCLUDE_DIRS})
-      add_dependencies(scara_planner_ros_${t}_test ${PROJECT_NAME}_generate_messages_cpp scara_planner_node)
+      add_dependencies(scara_planner_ros_${t}_test ${PROJECT_NAME}_generate_messages_cpp scara_planner_node
+                       scara_planner_fake_controller)
     endif()
   endforeach()
 
@@ -76,5 +87,13 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(scara_planner_plan_service_bench ${catkin_LIBRARIES})
     target_include_directories(scara_planner_plan_service_bench PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(scara_planner_plan_service_bench ${PROJECT_NAME}_generate_messages_cpp scara_planner_node)
+  endif()
+  # The move_to action's round trip (goal -> first feedback, planning phase); same kind of benchmark:
+  #   rostest scara_planner move_to_bench.test
+  add_rostest_gtest(scara_planner_move_to_bench test/ros/move_to_bench.test src/ros/move_to_bench.cpp)
+  if(TARGET scara_planner_move_to_bench)
+    target_link_libraries(scara_planner_move_to_bench ${catkin_LIBRARIES})
+    target_include_directories(scara_planner_move_to_bench PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(scara_planner_move_to_bench ${PROJECT_NAME}_generate_messages_cpp scara_planner_node)
   endif()
 endif()

@@ -37,11 +37,27 @@ sample_period: 0.004             # s, (0, 1]; the published JointTrajectory has 
 # --- Execution ---------------------------------------------------------------------------------
 execute: false                   # true: simulate execution, publishing joint_states along each trajectory;
                                  # false: read the current configuration from joint_states
+execution: ""                    # simulated | controller | none; empty = from execute (true: simulated,
+                                 # false: none). controller: every motion goes to the `command` topic
+                                 # (a joint_trajectory_controller's, remap it) and joint_states are
+                                 # checked against the tolerances below. none: move_to goals are refused
 execution_rate: 50.0             # Hz, (0, 1000]; joint_states rate while simulating
 initial_configuration_deg: [0.0, 0.0]   # deg, simulated configuration at start-up (execute: true); within limits
 replan: true                     # true: when new obstacles block the rest of the trajectory being executed,
                                  # stop and replan from the current configuration to the same goal
 transform_timeout: 0.05          # s, (0, 10]; wait for the obstacles frame's transform to the base frame
+
+# --- The move_to action (doc/ros.md) --------------------------------------------------------------
+feedback_rate: 50.0              # Hz, (0, 1000]; move_to feedback while a goal runs (and how often it is checked)
+start_tolerance: 0.01            # rad, [0, pi]; a goal's non-empty start may differ this much (per joint) from
+                                 # the current configuration; the motion starts from the current one
+path_tolerance: [0.1, 0.1]       # rad per joint, [0, pi] (0 = not checked); controller: |joint_states -
+                                 # commanded| during the motion, else the goal aborts and the arm stops
+goal_tolerance: [0.01, 0.01]     # rad per joint, [0, pi] (0 = not checked); controller: |joint_states - goal|
+                                 # at the end
+goal_time_tolerance: 0.5         # s, [0, 60]; controller: how long after the trajectory's end the arm may
+                                 # take to come within goal_tolerance
+joint_states_timeout: 0.5        # s, (0, 60]; controller: a goal aborts when joint_states stop for this long
 
 # --- Visualisation -----------------------------------------------------------------------------
 visualization_rate: 10.0         # Hz, (0, 100]; markers and cspace are republished at most this often, on change

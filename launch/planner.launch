@@ -4,6 +4,8 @@
   <arg name="config" default="$(find scara_planner)/config/mr_401_600.yaml" doc="node parameters"/>
   <arg name="urdf" default="$(find scara_planner)/urdf/mr_401_600.urdf" doc="robot model (plain URDF)"/>
   <arg name="execute" default="false" doc="simulate execution: publish joint_states along each trajectory"/>
+  <arg name="execution" default="" doc="move_to back end: simulated | controller | none; empty = from execute"/>
+  <arg name="command" default="command" doc="controller back end: the joint_trajectory_controller's command topic"/>
   <arg name="initial_configuration_deg" default="[0.0, 0.0]" doc="simulated start configuration, deg"/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(find scara_planner)/rviz/scara_planner.rviz"/>
@@ -14,6 +16,8 @@
   <node pkg="scara_planner" type="planner_node" name="scara_planner" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <param name="execute" value="$(arg execute)"/>
+    <param name="execution" type="str" value="$(arg execution)"/>
+    <remap from="command" to="$(arg command)"/>
     <rosparam param="initial_configuration_deg" subst_value="true">$(arg initial_configuration_deg)</rosparam>
   </node>
 

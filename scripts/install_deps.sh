@@ -11,6 +11,7 @@ ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-t
      python3-colcon-package-selection python3-colcon-parallel-executor python3-rostest rosbash
      python3-trajectory-msgs python3-visualization-msgs python3-sensor-msgs python3-nav-msgs
      python3-geometry-msgs python3-std-msgs libtf2-ros-dev ros-robot-state-publisher
+     libactionlib-dev libactionlib-msgs-dev python3-actionlib python3-actionlib-msgs
      rviz xvfb imagemagick libgl1-mesa-dri)
 extra=(libboost-graph-dev libompl-dev clang libclang-rt-14-dev)
 # Figures: scripts/screenshot_index.sh (headless Chromium), scripts/render_figures.sh (SVG -> PNG).

@@ -1,5 +1,7 @@
 #include "planner_ros.hpp"
 
+#include "scara_planner/stopping.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -149,6 +151,16 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
     return false;
   }
   pnh.param("execute", p->execute, p->execute);
+  // execution, when set, overrides execute (true = simulated, false = none).
+  std::string execution;
+  pnh.param<std::string>("execution", execution, execution);
+  if (execution.empty()) execution = p->execute ? "simulated" : "none";
+  if (execution != "simulated" && execution != "controller" && execution != "none") {
+    *error = "parameter execution = '" + execution + "' must be simulated, controller, none or empty (from execute)";
+    return false;
+  }
+  p->execution = execution;
+  p->execute = execution == "simulated";
   pnh.param("replan", p->replan, p->replan);
   if (!getPositive(pnh, "execution_rate", 0.0, 1000.0, &p->execution_rate, error)) return false;
   if (pnh.hasParam("trajectory_sample_period")) {
@@ -439,15 +451,77 @@ trajectory_msgs::JointTrajectory PlannerRos::trajectoryMessage(const sp::Traject
 }
 
 void PlannerRos::startTrajectoryLocked(const PlanOutcome& plan, const sp::JointVector& goal,
-                                       const ros::SteadyTime& now, const trajectory_msgs::JointTrajectory& msg) {
-  active_.running = true;
-  active_.trajectory = plan.trajectory;
-  active_.start = now;
-  active_.goal = goal;
-  shown_trajectory_ = plan.trajectory;
+                                       const ros::SteadyTime& now, const trajectory_msgs::JointTrajectory& msg,
+                                       MotionChange change) {
   shown_cells_ = plan.cell_ids;
+  publishMotionLocked(plan.trajectory, now, goal, true, change, msg);
+}
+
+void PlannerRos::publishMotionLocked(const sp::Trajectory<>& trajectory, const ros::SteadyTime& start,
+                                     const sp::JointVector& goal, bool replannable, MotionChange change,
+                                     const trajectory_msgs::JointTrajectory& msg) {
+  active_.running = true;
+  active_.trajectory = trajectory;
+  active_.start = start;
+  active_.goal = goal;
+  active_.replannable = replannable;
+  ++active_.generation;
+  shown_trajectory_ = trajectory;
   visualization_dirty_ = true;
   trajectory_pub_.publish(msg);
+  if (motion_listener_) motion_listener_(change, active_.generation, msg, start);
+}
+
+void PlannerRos::setMotionListener(MotionListener listener) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  motion_listener_ = std::move(listener);
+}
+
+PlannerRos::Motion PlannerRos::motionLocked(const ros::SteadyTime& now) const {
+  Motion m;
+  m.running = active_.running && (now - active_.start).toSec() < active_.trajectory.duration();
+  m.trajectory = active_.trajectory;
+  m.start = active_.start;
+  m.generation = active_.generation;
+  m.have_configuration = currentConfigurationLocked(now, &m.configuration);
+  return m;
+}
+
+PlannerRos::Motion PlannerRos::motion() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return motionLocked(ros::SteadyTime::now());
+}
+
+bool PlannerRos::stopLocked(const ros::SteadyTime& now, MotionChange change) {
+  const double t = (now - active_.start).toSec();
+  if (!active_.running || !(t < active_.trajectory.duration())) return false;
+  sp::Trajectory<> stop;
+  if (sp::stopAlongPath(active_.trajectory, t, &stop) != sp::Status::kOk) return false;  // not reached: dynamic storage
+  publishMotionLocked(stop, now, stop.path().goal(), false, change, trajectoryMessage(stop));
+  return true;
+}
+
+PlannerRos::Motion PlannerRos::stopMotion() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::SteadyTime now = ros::SteadyTime::now();
+  stopLocked(now, MotionChange::kStarted);
+  return motionLocked(now);
+}
+
+bool PlannerRos::continueMotion(std::uint64_t generation, const sp::Trajectory<>& next, Motion* out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::SteadyTime now = ros::SteadyTime::now();
+  if (active_.generation != generation) return false;
+  if (active_.running && (now - active_.start).toSec() < active_.trajectory.duration()) {
+    sp::Trajectory<> joined;
+    if (sp::joinAtRest(active_.trajectory, next, &joined) != sp::Status::kOk) return false;
+    publishMotionLocked(joined, active_.start, next.path().goal(), true, MotionChange::kStarted,
+                        trajectoryMessage(joined));
+  } else {
+    publishMotionLocked(next, now, next.path().goal(), true, MotionChange::kStarted, trajectoryMessage(next));
+  }
+  *out = motionLocked(now);
+  return true;
 }
 
 bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& reply) {
@@ -591,19 +665,27 @@ void PlannerRos::checkActiveTrajectoryLocked() {
     active_.running = false;
     return;
   }
-  if (remainingMotionFree(active_, t)) return;
+  if (!active_.replannable || remainingMotionFree(active_, t)) return;
 
   // Stop where the arm is, then plan from there to the same goal.
   const sp::JointVector here = active_.trajectory.evaluate(t).q;
+  sp::Trajectory<> braking;  // when no plan exists: brake along the path (the arm cannot stop at once)
+  const bool have_braking = sp::stopAlongPath(active_.trajectory, t, &braking) == sp::Status::kOk;
   active_.running = false;
   if (params_.execute) rest_ = here;
   sp::JointVector start = here;
   if (!params_.execute && have_joint_state_) start = joint_state_;
   const PlanOutcome plan = planLocked(start, active_.goal);
   if (plan.status != sp::Status::kOk) {
-    ROS_ERROR_STREAM("scara_planner: new obstacles block the trajectory being executed; stopped at ("
-                     << here.x() << ", " << here.y() << ") rad; replanning failed: "
-                     << errorMessage(plan.status, plan.detail));
+    ROS_ERROR_STREAM("scara_planner: new obstacles block the trajectory being executed; replanning from ("
+                     << here.x() << ", " << here.y() << ") rad failed: " << errorMessage(plan.status, plan.detail)
+                     << "; stopping along the path");
+    if (have_braking) {
+      shown_cells_.clear();
+      publishMotionLocked(braking, now, braking.path().goal(), false, MotionChange::kBlocked,
+                          trajectoryMessage(braking));
+      return;
+    }
     // An empty trajectory makes a joint_trajectory_controller stop and hold.
     trajectory_msgs::JointTrajectory stop;
     stop.joint_names.assign(params_.joint_names.begin(), params_.joint_names.end());
@@ -615,7 +697,7 @@ void PlannerRos::checkActiveTrajectoryLocked() {
   }
   ROS_INFO_STREAM("scara_planner: new obstacles block the trajectory being executed; replanned from ("
                   << start.x() << ", " << start.y() << ") rad, " << plan.trajectory.duration() << " s");
-  startTrajectoryLocked(plan, active_.goal, now, trajectoryMessage(plan.trajectory));
+  startTrajectoryLocked(plan, active_.goal, now, trajectoryMessage(plan.trajectory), MotionChange::kReplanned);
 }
 
 void PlannerRos::executionTimerCallback(const ros::SteadyTimerEvent&) {

@@ -14,6 +14,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -33,7 +35,8 @@ struct NodeParameters {
   JointNames joint_names{"joint1", "joint2"};
   sp::JointLimits limits;                  ///< from max_velocity_deg_s, max_acceleration_deg_s2
   std::string base_frame = "base_link";
-  bool execute = false;
+  bool execute = false;                    ///< simulate the arm (execution simulated)
+  std::string execution = "none";          ///< simulated | controller | none (execution.hpp); from execute when unset
   bool replan = true;
   double execution_rate = 50.0;            ///< Hz
   double sample_period = 0.004;            ///< s, spacing of the published trajectory points
@@ -58,6 +61,39 @@ class PlannerRos {
   /// advertises nothing.
   bool ok() const { return ok_; }
 
+  // For the move_to action server (move_to_server.hpp) and its execution back ends; each call
+  // takes the node's mutex.
+  /// The motion the node executes, at one instant.
+  struct Motion {
+    bool running = false;          ///< false: at rest (trajectory: the last motion, if any)
+    sp::Trajectory<> trajectory;
+    ros::SteadyTime start;         ///< the instant of the trajectory's t = 0
+    std::uint64_t generation = 0;  ///< changes whenever another motion starts
+    bool have_configuration = false;
+    sp::JointVector configuration{0.0, 0.0};  ///< the current configuration, when known
+  };
+  /// Why the motion changed: started through the node's interface, replanned by the node
+  /// because obstacles blocked it, or stopped along its path because replanning failed.
+  enum class MotionChange { kStarted, kReplanned, kBlocked };
+  /// Called with the node's mutex held whenever a motion starts (it must not call the node):
+  /// the change, the new generation, the trajectory's samples (header.stamp 0) and its start.
+  using MotionListener = std::function<void(MotionChange, std::uint64_t, const trajectory_msgs::JointTrajectory&,
+                                            const ros::SteadyTime&)>;
+  void setMotionListener(MotionListener listener);
+  const NodeParameters& parameters() const { return params_; }
+  /// What the plan service does with `req` (validation and planning; nothing starts when
+  /// req.dry_run is set). reply.trajectory holds the core trajectory on success.
+  bool planRequest(scara_planner::Plan::Request& req, PlanReply& reply) { return planCallback(req, reply); }
+  Motion motion() const;
+  /// Brings a running motion to rest along its path at the joint limits (sp::stopAlongPath);
+  /// the stop becomes the motion. Nothing changes at rest. Returns the motion after that.
+  Motion stopMotion();
+  /// Starts `next`, which begins at rest where the motion `generation` ends: joined to it
+  /// (sp::joinAtRest, same start instant) while that motion still runs, else from now.
+  /// False, and nothing changes, when the motion is no longer `generation` or does not end
+  /// where `next` begins.
+  bool continueMotion(std::uint64_t generation, const sp::Trajectory<>& next, Motion* out);
+
  private:
   /// The trajectory last sent out, and when it started.
   struct ActiveTrajectory {
@@ -65,6 +101,8 @@ class PlannerRos {
     sp::Trajectory<> trajectory;
     ros::SteadyTime start;
     sp::JointVector goal{0.0, 0.0};
+    std::uint64_t generation = 0;
+    bool replannable = true;  ///< false for a stop: nothing to replan towards
   };
   struct PlanOutcome {
     sp::Status status = sp::Status::kNotConfigured;
@@ -97,7 +135,13 @@ class PlannerRos {
   trajectory_msgs::JointTrajectory trajectoryMessage(const sp::Trajectory<>& trajectory) const;
   bool currentConfigurationLocked(const ros::SteadyTime& now, sp::JointVector* q) const;
   void startTrajectoryLocked(const PlanOutcome& plan, const sp::JointVector& goal, const ros::SteadyTime& now,
-                             const trajectory_msgs::JointTrajectory& msg);
+                             const trajectory_msgs::JointTrajectory& msg, MotionChange change = MotionChange::kStarted);
+  /// Makes `trajectory` (samples `msg`) the motion from `start`, publishes it, tells the listener.
+  void publishMotionLocked(const sp::Trajectory<>& trajectory, const ros::SteadyTime& start, const sp::JointVector& goal,
+                           bool replannable, MotionChange change, const trajectory_msgs::JointTrajectory& msg);
+  /// The stop of the running motion from `now` as the motion; false when nothing runs.
+  bool stopLocked(const ros::SteadyTime& now, MotionChange change);
+  Motion motionLocked(const ros::SteadyTime& now) const;
   /// After an obstacle update: stop and replan when the rest of the active trajectory collides.
   void checkActiveTrajectoryLocked();
   bool remainingMotionFree(const ActiveTrajectory& active, double t) const;
@@ -126,6 +170,7 @@ class PlannerRos {
   sp::Trajectory<> shown_trajectory_;            ///< the last plan, for the markers
   std::vector<std::uint32_t> shown_cells_;
   bool visualization_dirty_ = true;
+  MotionListener motion_listener_;
 
   std::mutex log_mutex_;
   ros::SteadyTime last_log_;

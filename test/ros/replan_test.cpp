@@ -138,12 +138,13 @@ TEST_F(Replan, ObstacleMovingIntoThePathTriggersACollisionFreeReplan) {
   }
 }
 
-TEST_F(Replan, BlockedGoalStopsTheArmAndPublishesAStop) {
+TEST_F(Replan, BlockedGoalStopsTheArmAlongItsPath) {
   ASSERT_TRUE(test_helpers::publishAndWait(obstacles_pub_, plan_, test_helpers::obstaclesMessage({})));
   const std::vector<double> goal{-117 * kDeg, -117 * kDeg};
   Plan srv = jointRequest({}, goal, /*dry_run=*/false);
   ASSERT_TRUE(plan_.call(srv));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const trajectory_msgs::JointTrajectory motion = srv.response.trajectory;
   ros::WallDuration(0.8).sleep();
   // An obstacle on the goal configuration's forearm: no replan is possible.
   double x, y;
@@ -157,15 +158,31 @@ TEST_F(Replan, BlockedGoalStopsTheArmAndPublishesAStop) {
     before = rec_.trajectories.size();
   }
   obstacles_pub_.publish(test_helpers::obstaclesMessage(on_goal));
-  ros::WallDuration(0.5).sleep();
+  // The arm brakes along its path (at most max_velocity / max_acceleration = 0.5 s), then rests.
+  ros::WallDuration(1.0).sleep();
   const auto stopped = rec_.lastState();
   ros::WallDuration(0.5).sleep();
   const auto later = rec_.lastState();
   EXPECT_EQ(stopped, later) << "the arm kept moving";
   EXPECT_GE(independent_check::margin(arm_, on_goal, later[0], later[1]), 0.0);
+  EXPECT_GT(std::fabs(later[0] - goal[0]), 1e-3) << "the arm reached the blocked goal";
   std::lock_guard<std::mutex> l(rec_.m);
   ASSERT_EQ(rec_.trajectories.size(), before + 1);
-  EXPECT_TRUE(rec_.trajectories.back().points.empty()) << "expected an empty (stop) trajectory";
+  // The published stop runs along the original motion's path (the polyline of its samples) to rest.
+  const trajectory_msgs::JointTrajectory& stop = rec_.trajectories.back();
+  ASSERT_FALSE(stop.points.empty()) << "expected the stop trajectory";
+  EXPECT_EQ(stop.points.back().velocities, (std::vector<double>{0.0, 0.0}));
+  EXPECT_LE(std::fabs(stop.points.back().positions[0] - later[0]), 1e-9);
+  EXPECT_LE(std::fabs(stop.points.back().positions[1] - later[1]), 1e-9);
+  for (const auto& p : stop.points) {
+    double d = 1e300;
+    for (std::size_t i = 1; i < motion.points.size(); ++i) {
+      const auto& a = motion.points[i - 1].positions;
+      const auto& b = motion.points[i].positions;
+      d = std::min(d, independent_check::segmentDistance(p.positions[0], p.positions[1], a[0], a[1], b[0], b[1]));
+    }
+    EXPECT_LE(d, 1e-6) << "a stop point off the motion's path";
+  }
 }
 
 }  // namespace
