@@ -1,8 +1,9 @@
 // A stand-in for a joint_trajectory_controller in the rostests: takes trajectory_msgs/
 // JointTrajectory on `command` (a new one replaces the old from its header.stamp, 0 = now) and
 // publishes joint_states at 100 Hz: the commanded positions, linearly interpolated between
-// points, delayed by ~lag seconds, plus ~final_offset rad on joint 1 once the trajectory has
-// ended; with ~silent true it publishes nothing. The three parameters are read on every
+// points, delayed by ~lag seconds, plus an offset on joint 1 that grows with the time into the
+// trajectory to ~final_offset rad at its end (an arm that falls short); with ~silent true it
+// publishes nothing. The three parameters are read on every
 // command, so a test sets them before sending a goal. ~initial_positions: where it starts.
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -57,8 +58,11 @@ struct FakeController {
     if (silent) return false;
     const ros::Time now = ros::Time::now();
     *q = positionAt(now - ros::Duration(lag));
-    const bool ended = !traj.points.empty() && (now - start).toSec() > traj.points.back().time_from_start.toSec();
-    if (ended) (*q)[0] += final_offset;
+    if (!traj.points.empty()) {
+      const double end = traj.points.back().time_from_start.toSec();
+      const double share = end > 0.0 ? std::max(0.0, std::min(1.0, (now - start).toSec() / end)) : 1.0;
+      (*q)[0] += final_offset * share;
+    }
     return true;
   }
 };

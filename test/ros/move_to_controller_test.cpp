@@ -20,6 +20,8 @@ class MoveToController : public ::testing::Test {
     ASSERT_TRUE(client_->waitForServer(ros::Duration(30.0)));
     state_sub_ = nh_.subscribe("joint_states", 1000, &JointStates::onState, &js_);
     command_sub_ = nh_.subscribe("/fake_controller/command", 10, &MoveToController::onCommand, this);
+    for (int i = 0; i < 500 && command_sub_.getNumPublishers() == 0; ++i) ros::WallDuration(0.01).sleep();
+    ASSERT_GT(command_sub_.getNumPublishers(), 0u) << "the node does not publish command";
     configure(0.0, 0.0, false);
     // Back to the start (the fake controller follows exactly).
     GoalRun r;
@@ -91,7 +93,7 @@ TEST_F(MoveToController, ALaggingControllerViolatesThePathTolerance) {
 }
 
 TEST_F(MoveToController, AControllerThatEndsOffTheGoalViolatesTheGoalTolerance) {
-  configure(0.0, 0.05, false);  // 0.05 rad off on joint 1 after the end (goal_tolerance 0.01)
+  configure(0.0, 0.05, false);  // ends 0.05 rad off on joint 1 (goal_tolerance 0.01, path_tolerance 0.1)
   const ros::WallTime sent = ros::WallTime::now();
   GoalRun r;
   r.send(*client_, jointGoal({-40 * kDeg, 30 * kDeg}));

@@ -99,8 +99,9 @@ TEST_F(MoveTo, SucceedsWithMonotoneProgress) {
     EXPECT_LE(maxAbsDiff(f.desired_positions, f.actual_positions), 1e-12);  // the simulated arm follows exactly
   }
   EXPECT_GT(progress, 0.9);
+  // The simulated arm's next joint_states are at the goal, and stay there.
+  EXPECT_TRUE(waitAt(js_, goal, 1e-9, 1.0));
   expectNoJumps(js_.since(sent));
-  EXPECT_LE(maxAbsDiff(js_.last(), goal), 1e-9);
 }
 
 TEST_F(MoveTo, ASecondGoalPreemptsTheFirstWithoutAJump) {
