@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <string>
 #include <vector>
 
 namespace {
@@ -39,6 +40,7 @@ struct Timing {
   std::condition_variable cv;
   Clock::time_point first, executing;
   bool have_first = false, have_executing = false, done = false;
+  std::string state;
   scara_planner::MoveToResult result;
 };
 
@@ -78,8 +80,9 @@ TEST(MoveToBench, ReferenceCaseRoundTrip) {
     const Clock::time_point sent = Clock::now();
     client.sendGoal(
         g,
-        [t](const actionlib::SimpleClientGoalState&, const scara_planner::MoveToResultConstPtr& r) {
+        [t](const actionlib::SimpleClientGoalState& s, const scara_planner::MoveToResultConstPtr& r) {
           std::lock_guard<std::mutex> l(t->m);
+          t->state = s.toString();
           if (r) t->result = *r;
           t->done = true;
           t->cv.notify_all();
@@ -110,20 +113,39 @@ TEST(MoveToBench, ReferenceCaseRoundTrip) {
   };
 
   std::vector<double> to_first, planning_phase, server_planning;
-  for (int i = 0; i < g_goals + 5; ++i) {  // the first 5 are warm-up
+  // actionlib's client now and then reports a goal of such a quick sequence as LOST (its status
+  // missed in a status message); those repetitions are counted and left out.
+  int lost = 0;
+  for (int i = 0; i < g_goals + 5 && lost <= g_goals / 10; ++i) {  // the first 5 are warm-up
     Timing back;
     run(start, false, &back);
     ASSERT_TRUE(back.done);
-    ASSERT_EQ(back.result.error_code, scara_planner::MoveToResult::OK) << back.result.message;
+    if (back.state == "LOST") {
+      ++lost;
+      ros::WallDuration(0.5).sleep();
+      continue;
+    }
+    ASSERT_EQ(back.result.error_code, scara_planner::MoveToResult::OK)
+        << "goal " << i << ": " << back.state << ", " << back.result.message;
     Timing t;
     const Clock::time_point sent = run(goal, true, &t);
-    ASSERT_TRUE(t.have_first && t.have_executing && t.done);
-    ASSERT_EQ(t.result.error_code, scara_planner::MoveToResult::CANCELED) << t.result.message;
+    ASSERT_TRUE(t.done);
+    if (t.state == "LOST") {
+      ++lost;
+      ros::WallDuration(0.5).sleep();
+      continue;
+    }
+    ASSERT_TRUE(t.have_first && t.have_executing);
+    ASSERT_EQ(t.result.error_code, scara_planner::MoveToResult::CANCELED)
+        << "goal " << i << ": " << t.state << ", " << t.result.message;
     if (i < 5) continue;
     to_first.push_back(std::chrono::duration<double, std::milli>(t.first - sent).count());
     planning_phase.push_back(std::chrono::duration<double, std::milli>(t.executing - t.first).count());
     server_planning.push_back(t.result.planning_time * 1e3);
   }
+  std::printf("move_to_bench: %d goals reported LOST by the client, left out\n", lost);
+  ASSERT_LE(lost, g_goals / 10);
+  ASSERT_FALSE(to_first.empty());
   report("goal sent -> first feedback (PLANNING)", to_first);
   report("first feedback -> first EXECUTING feedback", planning_phase);
   report("server planning_time (accepted -> motion started)", server_planning);
