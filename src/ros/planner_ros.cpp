@@ -690,6 +690,8 @@ void PlannerRos::checkActiveTrajectoryLocked() {
     trajectory_msgs::JointTrajectory stop;
     stop.joint_names.assign(params_.joint_names.begin(), params_.joint_names.end());
     trajectory_pub_.publish(stop);
+    ++active_.generation;
+    if (motion_listener_) motion_listener_(MotionChange::kBlocked, active_.generation, stop, now);
     shown_trajectory_ = sp::Trajectory<>();
     shown_cells_.clear();
     visualization_dirty_ = true;
