@@ -18,6 +18,7 @@ ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-t
      # what the README's commands decode through Python: `rostopic echo /tf` (tf2_msgs),
      # /rosout (rosgraph_msgs), `rosservice call /plan`
      python3-tf2-msgs python3-rosgraph-msgs python3-rostopic python3-rosservice
+     libactionlib-dev libactionlib-msgs-dev python3-actionlib python3-actionlib-msgs
      rviz xvfb imagemagick libgl1-mesa-dri)
 extra=(libboost-graph-dev libompl-dev clang libclang-rt-14-dev)
 # Figures: scripts/screenshot_index.sh (headless Chromium), scripts/render_figures.sh (SVG -> PNG).

@@ -19,13 +19,16 @@
 #include "scara_planner/clearance.hpp"
 #include "scara_planner/shortcut.hpp"
 #include "scara_planner/trajectory.hpp"
+#include "scara_planner/stopping.hpp"
 
 /// \mainpage scara_planner API reference
 ///
-/// Collision-free joint-space planning for two-link SCARA arms among circular obstacles: a
+/// Collision-free joint-space planning for two-link SCARA arms among circles, polygons and a
+/// keep-in fence: a
 /// header-only C++17 core (Eigen only; no ROS, no exceptions, no clocks, fixed-size storage for
 /// firmware). Include `scara_planner/scara_planner.hpp` for all of it. The data flow, one header
-/// per layer: `types.hpp` and `kinematics.hpp` (the arm) -> `collision.hpp` (exact checks) ->
+/// per layer: `types.hpp` and `kinematics.hpp` (the arm) -> `shape.hpp`, `polygon.hpp` and
+/// `collision.hpp` (obstacles and exact checks) ->
 /// `grid.hpp` and `obstacle_map.hpp` (the C-space) -> `astar.hpp` and `jump_point.hpp` (search)
 /// -> `path.hpp` and `planner.hpp` (the facade) -> `shortcut.hpp` and `trajectory.hpp` (a short,
 /// smooth, timed trajectory). Expected failures are a `scara_planner::Status`; the README and

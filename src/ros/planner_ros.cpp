@@ -1,6 +1,8 @@
 #include "planner_ros.hpp"
 
 #include <algorithm>
+#include "scara_planner/stopping.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -215,6 +217,16 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
   }
   pnh.param("execute", p->execute, p->execute);
   pnh.param("assume_trajectory_followed", p->assume_trajectory_followed, p->assume_trajectory_followed);
+  // execution, when set, overrides execute (true = simulated, false = none).
+  std::string execution;
+  pnh.param<std::string>("execution", execution, execution);
+  if (execution.empty()) execution = p->execute ? "simulated" : "none";
+  if (execution != "simulated" && execution != "controller" && execution != "none") {
+    *error = "parameter execution = '" + execution + "' must be simulated, controller, none or empty (from execute)";
+    return false;
+  }
+  p->execution = execution;
+  p->execute = execution == "simulated";
   pnh.param("replan", p->replan, p->replan);
   if (!getPositive(pnh, "execution_rate", 0.0, 1000.0, &p->execution_rate, error)) return false;
   if (pnh.hasParam("trajectory_sample_period")) {
@@ -550,16 +562,78 @@ trajectory_msgs::JointTrajectory PlannerRos::trajectoryMessage(const sp::Traject
 }
 
 void PlannerRos::startTrajectoryLocked(const PlanOutcome& plan, const sp::JointVector& goal,
-                                       const ros::SteadyTime& now, const trajectory_msgs::JointTrajectory& msg) {
+                                       const ros::SteadyTime& now, const trajectory_msgs::JointTrajectory& msg,
+                                       MotionChange change) {
+  shown_cells_ = plan.cell_ids;
+  publishMotionLocked(plan.trajectory, now, goal, true, change, msg);
+}
+
+void PlannerRos::publishMotionLocked(const sp::Trajectory<>& trajectory, const ros::SteadyTime& start,
+                                     const sp::JointVector& goal, bool replannable, MotionChange change,
+                                     const trajectory_msgs::JointTrajectory& msg) {
   active_.running = true;
   active_.published = true;
-  active_.trajectory = plan.trajectory;
-  active_.start = now;
+  active_.trajectory = trajectory;
+  active_.start = start;
   active_.goal = goal;
-  shown_trajectory_ = plan.trajectory;
-  shown_cells_ = plan.cell_ids;
+  active_.replannable = replannable;
+  ++active_.generation;
+  shown_trajectory_ = trajectory;
   visualization_dirty_ = true;
   trajectory_pub_.publish(msg);
+  if (motion_listener_) motion_listener_(change, active_.generation, msg, start);
+}
+
+void PlannerRos::setMotionListener(MotionListener listener) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  motion_listener_ = std::move(listener);
+}
+
+PlannerRos::Motion PlannerRos::motionLocked(const ros::SteadyTime& now) const {
+  Motion m;
+  m.running = active_.running && (now - active_.start).toSec() < active_.trajectory.duration();
+  m.trajectory = active_.trajectory;
+  m.start = active_.start;
+  m.generation = active_.generation;
+  m.have_configuration = currentConfigurationLocked(now, &m.configuration);
+  return m;
+}
+
+PlannerRos::Motion PlannerRos::motion() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return motionLocked(ros::SteadyTime::now());
+}
+
+bool PlannerRos::stopLocked(const ros::SteadyTime& now, MotionChange change) {
+  const double t = (now - active_.start).toSec();
+  if (!active_.running || !(t < active_.trajectory.duration())) return false;
+  sp::Trajectory<> stop;
+  if (sp::stopAlongPath(active_.trajectory, t, &stop) != sp::Status::kOk) return false;  // not reached: dynamic storage
+  publishMotionLocked(stop, now, stop.path().goal(), false, change, trajectoryMessage(stop));
+  return true;
+}
+
+PlannerRos::Motion PlannerRos::stopMotion() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::SteadyTime now = ros::SteadyTime::now();
+  stopLocked(now, MotionChange::kStarted);
+  return motionLocked(now);
+}
+
+bool PlannerRos::continueMotion(std::uint64_t generation, const sp::Trajectory<>& next, Motion* out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::SteadyTime now = ros::SteadyTime::now();
+  if (active_.generation != generation) return false;
+  if (active_.running && (now - active_.start).toSec() < active_.trajectory.duration()) {
+    sp::Trajectory<> joined;
+    if (sp::joinAtRest(active_.trajectory, next, &joined) != sp::Status::kOk) return false;
+    publishMotionLocked(joined, active_.start, next.path().goal(), true, MotionChange::kStarted,
+                        trajectoryMessage(joined));
+  } else {
+    publishMotionLocked(next, now, next.path().goal(), true, MotionChange::kStarted, trajectoryMessage(next));
+  }
+  *out = motionLocked(now);
+  return true;
 }
 
 bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& reply) {
@@ -737,6 +811,7 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
     active_.running = false;
     return;
   }
+  if (!active_.replannable) return;
   // The trajectory is free of every obstacle it was planned against and of every obstacle an
   // earlier update checked, so only obstacles new in this update can block it; of those, only
   // the ones the arm can reach (every arm point is within max(L1 + r1, L1 + L2 + r2) of the
@@ -759,6 +834,8 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
 
   // Stop where the arm is, then plan from there to the same goal.
   const sp::JointVector here = active_.trajectory.evaluate(t).q;
+  sp::Trajectory<> braking;  // when no plan exists: brake along the path (the arm cannot stop at once)
+  const bool have_braking = sp::stopAlongPath(active_.trajectory, t, &braking) == sp::Status::kOk;
   active_.running = false;
   rest_ = here;
   sp::JointVector start = here;
@@ -766,13 +843,21 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
   Deadline deadline = Deadline::after(Clock::now(), params_.planning_timeout);
   const PlanOutcome plan = planLocked(start, active_.goal, deadline.predicate());
   if (plan.status != sp::Status::kOk) {
-    ROS_ERROR_STREAM("scara_planner: new obstacles block the trajectory being executed; stopped at ("
-                     << here.x() << ", " << here.y() << ") rad; replanning failed: "
-                     << errorMessage(plan.status, plan.detail));
+    ROS_ERROR_STREAM("scara_planner: new obstacles block the trajectory being executed; replanning from ("
+                     << here.x() << ", " << here.y() << ") rad failed: " << errorMessage(plan.status, plan.detail)
+                     << "; stopping along the path");
+    if (have_braking) {
+      shown_cells_.clear();
+      publishMotionLocked(braking, now, braking.path().goal(), false, MotionChange::kBlocked,
+                          trajectoryMessage(braking));
+      return;
+    }
     // An empty trajectory makes a joint_trajectory_controller stop and hold.
     trajectory_msgs::JointTrajectory stop;
     stop.joint_names.assign(params_.joint_names.begin(), params_.joint_names.end());
     trajectory_pub_.publish(stop);
+    ++active_.generation;
+    if (motion_listener_) motion_listener_(MotionChange::kBlocked, active_.generation, stop, now);
     shown_trajectory_ = sp::Trajectory<>();
     shown_cells_.clear();
     visualization_dirty_ = true;
@@ -780,7 +865,7 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
   }
   ROS_INFO_STREAM("scara_planner: new obstacles block the trajectory being executed; replanned from ("
                   << start.x() << ", " << start.y() << ") rad, " << plan.trajectory.duration() << " s");
-  startTrajectoryLocked(plan, active_.goal, now, trajectoryMessage(plan.trajectory));
+  startTrajectoryLocked(plan, active_.goal, now, trajectoryMessage(plan.trajectory), MotionChange::kReplanned);
 }
 
 void PlannerRos::executionTimerCallback(const ros::SteadyTimerEvent&) {
