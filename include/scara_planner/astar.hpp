@@ -220,21 +220,23 @@ class SearchWorkspace : public detail::SearchWorkspaceCommon<MaxCells> {
   using Base = detail::SearchWorkspaceCommon<MaxCells>;
 
  public:
-  static constexpr bool kCompact = true;
-  static constexpr std::size_t kMaxOpen = MaxOpen;
+  static constexpr bool kCompact = true;  ///< the fixed-size layout (open slots, 16-bit indices)
+  static constexpr std::size_t kMaxOpen = MaxOpen;  ///< most cells open at once
   /// The per-cell index: 16 bits where every cell index and jump length fits.
   using Index = typename std::conditional<(MaxCells < 0xFFFFu), std::uint16_t, std::uint32_t>::type;
+  /// One open-list entry: a cell with its f = g + h and g.
   struct HeapEntry {
-    double f;
-    double g;
-    CellIndex cell;
+    double f;        ///< g + heuristic
+    double g;        ///< cost from the start
+    CellIndex cell;  ///< the cell's flat index
   };
+  /// One open cell of the fixed-size layout.
   struct Slot {
-    double f;
-    double g;
-    Index cell;
-    Index jump;  // jump point search: cells back to the parent
-    Index pos;   // place in heap_
+    double f;    ///< g + heuristic
+    double g;    ///< cost from the start
+    Index cell;  ///< the cell's flat index
+    Index jump;  ///< jump point search: cells back to the parent
+    Index pos;   ///< place in the heap
   };
 
   /// Makes room for a grid of n cells. kCapacityExceeded when n exceeds MaxCells.
@@ -260,9 +262,11 @@ class SearchWorkspace : public detail::SearchWorkspaceCommon<MaxCells> {
                : std::numeric_limits<double>::infinity();
   }
 
+  /// Fills the workspace (friend: reads and writes its private state).
   template <std::size_t M, std::size_t K, typename Blocked, typename MoveCheck>
   friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
                             const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  /// Fills the workspace (friend: reads and writes its private state).
   template <std::size_t M, std::size_t K>
   friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
                                       const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,
@@ -285,21 +289,20 @@ class SearchWorkspace : public detail::SearchWorkspaceCommon<MaxCells> {
   Index heap_[MaxOpen];  // [0, size): the heap of open slots; [size, MaxOpen): free slots
 };
 
+/// The growable layout (MaxCells = 0): g per cell and a radix-heap open list, sized by
+/// reserve() to any grid.
 template <>
 class SearchWorkspace<0, 0> : public detail::SearchWorkspaceCommon<0> {
   using Base = detail::SearchWorkspaceCommon<0>;
 
  public:
-  static constexpr bool kCompact = false;
+  static constexpr bool kCompact = false;  ///< the growable layout (g per cell)
+  /// One open-list entry: a cell with its f = g + h and g.
   struct HeapEntry {
-    double f;
-    double g;
-    CellIndex cell;
+    double f;        ///< g + heuristic
+    double g;        ///< cost from the start
+    CellIndex cell;  ///< the cell's flat index
   };
-  // Encodings of the first implementation's state array, kept for source compatibility; the
-  // state is now one byte per cell, read through closed() and parent().
-  static constexpr std::int32_t kUnseen = -1;
-  static constexpr std::int32_t kClosed = -2;
 
   /// Makes room for a grid of n cells (no-op if already large enough).
   [[nodiscard]] Status reserve(std::size_t n) {
@@ -326,9 +329,11 @@ class SearchWorkspace<0, 0> : public detail::SearchWorkspaceCommon<0> {
     return (state_.data()[c] & (kOpenBit | kClosedBit)) ? g_.data()[c] : std::numeric_limits<double>::infinity();
   }
 
+  /// Fills the workspace (friend: reads and writes its private state).
   template <std::size_t M, std::size_t K, typename Blocked, typename MoveCheck>
   friend SearchResult aStar(const GridGeometry&, const Blocked&, const MoveCheck&, CellIndex, CellIndex,
                             const MoveCosts&, const SearchOptions&, const StopPredicate&, SearchWorkspace<M, K>*);
+  /// Fills the workspace (friend: reads and writes its private state).
   template <std::size_t M, std::size_t K>
   friend SearchResult jumpPointSearch(const GridGeometry&, const std::uint64_t*, const std::uint64_t*,
                                       const std::uint64_t*, std::uint64_t, CellIndex, CellIndex, const MoveCosts&,

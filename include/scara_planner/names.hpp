@@ -49,8 +49,11 @@ inline bool parseName(const char* word, Elbow* out) {
 
 /// The accepted words, for messages: "conservative, center" and so on.
 constexpr const char* namesOf(CellMode) { return "conservative, center"; }
+/// "joint_distance, motion_time".
 constexpr const char* namesOf(CostModel) { return "joint_distance, motion_time"; }
+/// "auto, astar, jump_point".
 constexpr const char* namesOf(SearchAlgorithm) { return "auto, astar, jump_point"; }
+/// "left, right, auto".
 constexpr const char* namesOf(Elbow) { return "left, right, auto"; }
 
 }  // namespace scara_planner

@@ -77,7 +77,7 @@ class ObstacleMap {
   static constexpr std::size_t kColumnWords = MaxCells == 0 ? 0 : (MaxCells + 63) / 64;
 
  public:
-  using ShapeType = BasicShape<MaxVertices>;
+  using ShapeType = BasicShape<MaxVertices>;  ///< the obstacle value type a slot holds
 
   /// Sets robot, grid and options and removes every obstacle. Fails with kInvalidRobot,
   /// kInvalidGrid (grid range must equal the robot's joint limits), kInvalidArgument or
@@ -194,6 +194,7 @@ class ObstacleMap {
   /// Moves (replaces) an obstacle; the id stays valid. Touches only the old and the new
   /// footprint.
   [[nodiscard]] Status move(ObstacleId id, const CircleObstacle& c) { return move(id, ShapeType::makeCircle(c)); }
+  /// Moves (replaces) an obstacle by any shape; as add() for the statuses.
   template <std::size_t V>
   [[nodiscard]] Status move(ObstacleId id, const BasicShape<V>& shape) {
     if (!configured_) return Status::kNotConfigured;
@@ -432,6 +433,7 @@ class ObstacleMap {
   void columnRuns(const CircleObstacle& c, int col, unsigned links, F&& f) const {
     columnRuns(ShapeType::makeCircle(c), col, links, static_cast<F&&>(f));
   }
+  /// The same for any shape.
   template <typename F>
   void columnRuns(const ShapeType& shape, int col, unsigned links, F&& f) const {
     if (!blocksLinks(shape)) return;

@@ -182,6 +182,7 @@ class Planner {
     if (!configured_) return Status::kNotConfigured;
     return map_.assign(circles, n, bad_index);
   }
+  /// The same for shapes (circles, polygons, boxes, a fence).
   template <std::size_t V>
   [[nodiscard]] Status setObstacles(const BasicShape<V>* shapes, std::size_t n, std::size_t* bad_index = nullptr) {
     if (!configured_) return Status::kNotConfigured;

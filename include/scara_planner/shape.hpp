@@ -21,12 +21,14 @@ namespace scara_planner {
 /// Most vertices a polygon may have (the capacity of the default Shape).
 constexpr std::size_t kMaxPolygonVertices = 64;
 
+/// What a Shape is.
 enum class ShapeKind : std::uint8_t {
   kCircle,   ///< a disc: centre and radius
   kPolygon,  ///< a simple polygon, interior and boundary forbidden
   kKeepIn,   ///< a simple polygon every link must stay inside (its outside is forbidden)
 };
 
+/// "circle", "polygon" or "keep_in".
 constexpr const char* toString(ShapeKind k) {
   return k == ShapeKind::kCircle ? "circle" : (k == ShapeKind::kPolygon ? "polygon" : "keep_in");
 }
@@ -39,25 +41,27 @@ template <std::size_t MaxVertices = kMaxPolygonVertices>
 struct BasicShape {
   static_assert(MaxVertices == 0 || (MaxVertices >= 3 && MaxVertices <= kMaxPolygonVertices),
                 "polygon capacity must be 0 (circles only) or 3..64");
-  static constexpr std::size_t kCapacity = MaxVertices;
+  static constexpr std::size_t kCapacity = MaxVertices;  ///< most vertices
 
   BasicShape() {
     for (Point2& p : vertices) p.setZero();  // Eigen leaves its vectors uninitialised
   }
 
-  ShapeKind kind = ShapeKind::kCircle;
+  ShapeKind kind = ShapeKind::kCircle;  ///< circle, polygon or fence
   CircleObstacle circle{};                 ///< kCircle only
   std::array<Point2, MaxVertices> vertices{};  ///< kPolygon / kKeepIn: the first vertex_count
-  std::size_t vertex_count = 0;
-  double height = std::numeric_limits<double>::infinity();
+  std::size_t vertex_count = 0;  ///< polygon vertices (in vertices[0, vertex_count))
+  double height = std::numeric_limits<double>::infinity();  ///< m, top above the base plane
   bool bad_size = false;  ///< set by makeBox for a width or height that is not positive
 
+  /// A circle of centre (x, y) and radius (metres).
   static BasicShape makeCircle(double x, double y, double radius) {
     BasicShape s;
     s.kind = ShapeKind::kCircle;
     s.circle = CircleObstacle{x, y, radius};
     return s;
   }
+  /// The circle c as a shape.
   static BasicShape makeCircle(const CircleObstacle& c) { return makeCircle(c.x, c.y, c.radius); }
   /// A polygon from n vertices in either orientation; n beyond the capacity keeps the first
   /// MaxVertices and records n, so that validate() reports kTooManyVertices.
@@ -68,6 +72,7 @@ struct BasicShape {
     for (std::size_t i = 0; i < n && i < MaxVertices; ++i) s.vertices[i] = v[i];
     return s;
   }
+  /// The fence: a simple polygon every link must stay inside.
   static BasicShape makeKeepIn(const Point2* v, std::size_t n) { return makePolygon(v, n, ShapeKind::kKeepIn); }
   /// A rectangle of width w (along its own x) and height h about centre (cx, cy), turned by
   /// yaw radians counter-clockwise.
@@ -83,9 +88,13 @@ struct BasicShape {
     return out;
   }
 
+  /// A polygon or a fence?
   bool isPolygon() const { return kind != ShapeKind::kCircle; }
+  /// The fence (its outside forbidden)?
   bool keepIn() const { return kind == ShapeKind::kKeepIn; }
+  /// The polygon's vertices.
   const Point2* data() const { return vertices.data(); }
+  /// How many vertices the polygon has.
   std::size_t size() const { return vertex_count; }
 
   /// Copies another capacity's shape; false when its vertices do not fit.
@@ -102,6 +111,7 @@ struct BasicShape {
   }
 };
 
+/// A shape of the full polygon capacity (64 vertices): what front ends build and pass on.
 using Shape = BasicShape<>;
 
 /// Checks a shape; kNone when valid. *bad_vertex (optional) names the first offending vertex.
