@@ -156,7 +156,7 @@ BoostGrid boostGridOf(const GridGeometry& grid, const std::uint8_t* blocked, con
 }
 
 /// The straightforward C-space: each cell blocked when its centre configuration's exact margin
-/// to some circle is negative (the same test as the planner's kCenter mode, cell by cell).
+/// to some obstacle is negative (the same test as the planner's kCenter mode, cell by cell).
 void perCellCSpace(const Scenario& s, const GridGeometry& grid, std::vector<std::uint8_t>* out) {
   const std::size_t n = grid.cellCount();
   out->assign(n, 0);
@@ -164,8 +164,9 @@ void perCellCSpace(const Scenario& s, const GridGeometry& grid, std::vector<std:
     for (int row = 0; row < grid.rows(); ++row) {
       const JointVector q = grid.centre(Cell{col, row});
       bool hit = false;
-      for (const CircleObstacle& c : s.obstacles) {
-        if (configurationMargin(s.robot, c, s.clearance, q) < 0.0) {
+      const ArmPose pose = forwardKinematics(s.robot, q);
+      for (const Shape& c : s.obstacles) {
+        if (configurationMargin(s.robot, pose, c, s.clearance) < 0.0) {
           hit = true;
           break;
         }
@@ -338,7 +339,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
   {
     auto& map = planner.obstacles();
     if (planner.setObstacles(s.obstacles.data(), s.obstacles.size()) != Status::kOk) die(pr, "obstacles");
-    const CircleObstacle c0 = s.obstacles.front();
+    const CircleObstacle c0 = s.obstacles.front().circle;
     CircleObstacle c1 = c0;
     c1.x += 0.01;
     bool there = false;

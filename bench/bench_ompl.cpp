@@ -18,7 +18,10 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using scara_planner::ArmPose;
 using scara_planner::configurationMargin;
+using scara_planner::forwardKinematics;
+using scara_planner::Shape;
 using scara_planner::radToDeg;
 
 constexpr double kMotionResolutionDeg = 0.1;
@@ -33,13 +36,13 @@ std::shared_ptr<og::SimpleSetup> makeSetup(const Scenario& s) {
   space->setBounds(bounds);
   auto ss = std::make_shared<og::SimpleSetup>(space);
   const Robot robot = s.robot;
-  const std::vector<CircleObstacle> circles = s.obstacles;
+  const std::vector<Shape> shapes = plannerShapes(s);  // circles, polygons, boxes and the fence
   const double clearance = s.clearance;
-  ss->setStateValidityChecker([robot, circles, clearance](const ob::State* st) {
+  ss->setStateValidityChecker([robot, shapes, clearance](const ob::State* st) {
     const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
-    const JointVector q(v->values[0], v->values[1]);
-    for (const CircleObstacle& c : circles)
-      if (configurationMargin(robot, c, clearance, q) < 0.0) return false;
+    const ArmPose pose = forwardKinematics(robot, JointVector(v->values[0], v->values[1]));
+    for (const Shape& c : shapes)
+      if (configurationMargin(robot, pose, c, clearance) < 0.0) return false;
     return true;
   });
   // The motion validator samples every `fraction * maximum extent` of a motion.

@@ -32,6 +32,22 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+/// "2 circles, 1 polygon, 3 boxes and a keep_in fence" (kinds that do not occur left out).
+std::string obstacleSummary(const Scenario& sc) {
+  std::size_t n[3] = {0, 0, 0};
+  const char* names[3][2] = {{"circle", "circles"}, {"polygon", "polygons"}, {"box", "boxes"}};
+  for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+    const std::string k = obstacleKind(sc, i);
+    ++n[k == "circle" ? 0 : (k == "polygon" ? 1 : 2)];
+  }
+  std::string out;
+  for (int k = 0; k < 3; ++k)
+    if (n[k] > 0) out += (out.empty() ? "" : ", ") + std::to_string(n[k]) + " " + names[k][n[k] == 1 ? 0 : 1];
+  if (out.empty()) out = "none";
+  if (sc.keep_in) out += std::string(" and a keep_in fence (") + std::to_string(sc.keep_in->size()) + " vertices)";
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json toJson(const RunReport& r) {
@@ -114,6 +130,8 @@ nlohmann::json toJson(const RunReport& r) {
     j["min_clearance_at"] = {{"t_s", r.clearance_time_s},
                              {"q_deg", degPoint(r.clearance.min.q)},
                              {"obstacle", r.clearance.min.obstacle},
+                             {"obstacle_kind", obstacleKind(r.scenario, r.clearance.min.obstacle)},
+                             {"obstacle_key", obstacleKey(r.scenario, r.clearance.min.obstacle)},
                              {"link", r.clearance.min.link == 0 ? "upper_arm" : "forearm"},
                              {"lower_bound_m", r.clearance.lower_bound}};
   } else {
@@ -144,7 +162,7 @@ std::string toText(const RunReport& r) {
     s << "grid          " << r.grid.cols() << " x " << r.grid.rows() << " = " << r.grid.cellCount() << " cells, step "
       << radToDeg(r.grid.step(0)) << " / " << radToDeg(r.grid.step(1)) << " deg, " << toString(r.options.cell_mode)
       << " cells\n";
-    s << "obstacles     " << r.scenario.obstacles.size() << " circles -> " << r.blocked_cells << " blocked cells\n";
+    s << "obstacles     " << obstacleSummary(r.scenario) << " -> " << r.blocked_cells << " blocked cells\n";
   }
   s << "status        " << toKey(r.status) << ": " << r.message << "\n";
   if (r.status == Status::kOk) {
@@ -174,7 +192,9 @@ std::string toText(const RunReport& r) {
     if (std::isfinite(r.clearance.min.value))
       s << "clearance     min " << fixed(r.clearance.min.value, 6) << " m at t = " << fixed(r.clearance_time_s, 4)
         << " s, (" << fixed(radToDeg(r.clearance.min.q.x()), 2) << ", " << fixed(radToDeg(r.clearance.min.q.y()), 2)
-        << ") deg, obstacle " << r.clearance.min.obstacle << ", " << (r.clearance.min.link == 0 ? "upper arm" : "forearm")
+        << ") deg, obstacle " << r.clearance.min.obstacle << " (" << obstacleKey(r.scenario, r.clearance.min.obstacle)
+        << ", " << obstacleKind(r.scenario, r.clearance.min.obstacle) << "), "
+        << (r.clearance.min.link == 0 ? "upper arm" : "forearm")
         << " (required " << r.scenario.clearance << " m)\n";
     else
       s << "clearance     no obstacles\n";

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -66,10 +67,103 @@ std::string text(const YAML::Node& n, const std::string& key) {
   return n.Scalar();
 }
 
+/// A point [x, y] in metres, each coordinate within kMaxCoordinate.
+Point2 point(const YAML::Node& n, const std::string& key) {
+  const auto p = pair(n, key);
+  for (int k = 0; k < 2; ++k)
+    if (std::fabs(p[k]) > kMaxCoordinate) fail(n, key + "[" + std::to_string(k) + "]", "beyond 1e6 m");
+  return Point2(p[0], p[1]);
+}
+
+/// A simple polygon (an obstacle, or the fence for kind kKeepIn) from a list of [x, y]. Every
+/// check of polygon::validate is reported at the vertex (or list) it concerns.
+Shape readPolygon(const YAML::Node& list, const std::string& key, ShapeKind kind) {
+  if (!list.IsSequence()) fail(list, key, "expected a list of [x, y] vertices");
+  if (list.size() < 3)
+    fail(list, key, "a polygon needs at least 3 vertices, got " + std::to_string(list.size()));
+  if (list.size() > kMaxPolygonVertices)
+    fail(list[kMaxPolygonVertices], key + "[" + std::to_string(kMaxPolygonVertices) + "]",
+         "more than " + std::to_string(kMaxPolygonVertices) + " vertices (" + std::to_string(list.size()) + " given)");
+  std::vector<Point2> v;
+  for (std::size_t i = 0; i < list.size(); ++i) v.push_back(point(list[i], key + "[" + std::to_string(i) + "]"));
+  const Shape shape = Shape::makePolygon(v.data(), v.size(), kind);
+  std::size_t bad = 0;
+  ShapeError e = shapeError(shape, &bad);
+  if (e == ShapeError::kNone) return shape;
+  // Vertices on one line also fold edges back onto each other (which validate() finds first);
+  // "zero area" says better what is wrong with them.
+  if (e == ShapeError::kSelfIntersecting) {
+    std::size_t far = 0;
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if ((v[i] - v[0]).norm() > (v[far] - v[0]).norm()) far = i;
+    const Point2 axis = v[far] - v[0];
+    bool on_line = true;
+    for (const Point2& p : v) on_line = on_line && std::fabs(polygon::cross(p - v[0], axis)) <= 1e-12 * axis.squaredNorm();
+    if (on_line) e = ShapeError::kZeroArea;
+  }
+  const std::string at = key + "[" + std::to_string(bad) + "]";
+  switch (e) {
+    case ShapeError::kRepeatedVertex:
+      fail(list[bad], at, bad == 0 ? "equals the last vertex (do not repeat the first vertex at the end)"
+                                   : "equals the previous vertex");
+    case ShapeError::kSelfIntersecting:
+      fail(list[bad], at, "the edge from this vertex to the next crosses or touches another edge (the polygon is not simple)");
+    case ShapeError::kZeroArea: fail(list, key, "the polygon has zero area (its vertices lie on one line)");
+    default: fail(bad < list.size() ? list[bad] : list, at, toString(e));
+  }
+}
+
+/// One entry of `obstacles`: a circle {x, y, radius}, {polygon: [[x, y], ...]} or
+/// {box: {center: [x, y], size: [w, h], yaw_deg: a}}.
+Shape readObstacle(const YAML::Node& o, const std::string& key, ObstacleForm* form) {
+  const char* kForms = "expected a circle {x, y, radius}, {polygon: [[x, y], ...]} or {box: {center, size, yaw_deg}}";
+  if (!o.IsMap()) fail(o, key, kForms);
+  checkKeys(o, key, {"x", "y", "radius", "polygon", "box"});
+  const bool circle = o["x"] || o["y"] || o["radius"];
+  const int forms = (circle ? 1 : 0) + (o["polygon"] ? 1 : 0) + (o["box"] ? 1 : 0);
+  if (forms == 0) fail(o, key, kForms);
+  if (forms > 1) fail(o, key, "an obstacle is one circle, polygon or box; this entry mixes their keys");
+  if (o["polygon"]) {
+    *form = ObstacleForm::kPolygon;
+    return readPolygon(o["polygon"], key + ".polygon", ShapeKind::kPolygon);
+  }
+  if (o["box"]) {
+    *form = ObstacleForm::kBox;
+    const YAML::Node b = o["box"];
+    const std::string bk = key + ".box";
+    checkKeys(b, bk, {"center", "size", "yaw_deg"});
+    const Point2 c = point(require(b, bk, "center"), bk + ".center");
+    const auto size = pair(require(b, bk, "size"), bk + ".size");
+    for (int k = 0; k < 2; ++k) {
+      const std::string sk = bk + ".size[" + std::to_string(k) + "]";
+      if (!(size[k] > 0.0)) fail(b["size"], sk, "must be > 0");
+      if (size[k] > kMaxCoordinate) fail(b["size"], sk, "beyond 1e6 m");
+    }
+    double yaw_deg = 0.0;
+    if (b["yaw_deg"]) {
+      yaw_deg = number(b["yaw_deg"], bk + ".yaw_deg");
+      if (std::fabs(yaw_deg) > 360.0) fail(b["yaw_deg"], bk + ".yaw_deg", "must be in [-360, 360] deg");
+    }
+    const Shape shape = Shape::makeBox(c.x(), c.y(), size[0], size[1], degToRad(yaw_deg));
+    const ShapeError e = shapeError(shape);
+    if (e != ShapeError::kNone)
+      fail(b["size"], bk + ".size", std::string(toString(e)) + " (the box is too thin for its position)");
+    return shape;
+  }
+  *form = ObstacleForm::kCircle;
+  CircleObstacle c;
+  c.x = number(require(o, key, "x"), key + ".x");
+  c.y = number(require(o, key, "y"), key + ".y");
+  c.radius = number(require(o, key, "radius"), key + ".radius");
+  if (c.radius < 0.0) fail(o["radius"], key + ".radius", "must be >= 0");
+  if (validate(c) != Status::kOk) fail(o, key, "coordinates beyond 1e6 m");
+  return Shape::makeCircle(c);
+}
+
 Scenario parseRoot(const YAML::Node& root) {
   Scenario s;
   if (!root || root.IsNull()) throw ParseError{1, "empty document"};
-  checkKeys(root, "", {"robot", "grid", "obstacles", "start_deg", "goal_deg", "goal_xy", "elbow", "clearance",
+  checkKeys(root, "", {"robot", "grid", "obstacles", "keep_in", "start_deg", "goal_deg", "goal_xy", "elbow", "clearance",
                        "limits", "cost", "sample_period_s"});
 
   const YAML::Node robot = require(root, "", "robot");
@@ -127,21 +221,17 @@ Scenario parseRoot(const YAML::Node& root) {
   }
 
   const YAML::Node obstacles = require(root, "", "obstacles");
-  if (!obstacles.IsSequence()) fail(obstacles, "obstacles", "expected a list of {x, y, radius}");
-  if (obstacles.size() > kMaxObstacles)
-    fail(obstacles, "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles");
+  if (!obstacles.IsSequence())
+    fail(obstacles, "obstacles", "expected a list of circles {x, y, radius}, polygons {polygon: ...} and boxes {box: ...}");
+  const std::size_t fences = root["keep_in"] ? 1 : 0;
+  if (obstacles.size() + fences > kMaxObstacles)
+    fail(obstacles, "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles (the fence counts as one)");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const std::string key = "obstacles[" + std::to_string(i) + "]";
-    const YAML::Node o = obstacles[i];
-    checkKeys(o, key, {"x", "y", "radius"});
-    CircleObstacle c;
-    c.x = number(require(o, key, "x"), key + ".x");
-    c.y = number(require(o, key, "y"), key + ".y");
-    c.radius = number(require(o, key, "radius"), key + ".radius");
-    if (c.radius < 0.0) fail(o["radius"], key + ".radius", "must be >= 0");
-    if (validate(c) != Status::kOk) fail(o, key, "coordinates beyond 1e6 m");
-    s.obstacles.push_back(c);
+    ObstacleForm form = ObstacleForm::kCircle;
+    s.obstacles.push_back(readObstacle(obstacles[i], "obstacles[" + std::to_string(i) + "]", &form));
+    s.obstacle_forms.push_back(form);
   }
+  if (root["keep_in"]) s.keep_in = readPolygon(root["keep_in"], "keep_in", ShapeKind::kKeepIn);
 
   const auto start = pair(require(root, "", "start_deg"), "start_deg");
   s.start = JointVector(degToRad(start[0]), degToRad(start[1]));
@@ -206,10 +296,46 @@ Scenario referenceScenario() {
   s.robot.link_radius = {0.0, 0.0};
   s.robot.limits = {JointRange{degToRad(-120.0), degToRad(120.0)}, JointRange{degToRad(-120.0), degToRad(120.0)}};
   s.step = {degToRad(6.0), degToRad(6.0)};
-  s.obstacles = {CircleObstacle{0.35, 0.40, 0.08}, CircleObstacle{0.20, -0.42, 0.06}};
+  s.obstacles = {Shape::makeCircle(0.35, 0.40, 0.08), Shape::makeCircle(0.20, -0.42, 0.06)};
+  s.obstacle_forms = {ObstacleForm::kCircle, ObstacleForm::kCircle};
   s.start = JointVector(degToRad(-117.0), degToRad(-117.0));
   s.goal = JointVector(degToRad(117.0), degToRad(117.0));
   return s;
+}
+
+std::vector<Shape> plannerShapes(const Scenario& s) {
+  std::vector<Shape> out(s.obstacles);
+  if (s.keep_in) out.push_back(*s.keep_in);
+  return out;
+}
+
+const char* obstacleKind(const Scenario& s, std::size_t i) {
+  if (i >= s.obstacles.size()) return "keep_in";
+  if (i < s.obstacle_forms.size()) {
+    switch (s.obstacle_forms[i]) {
+      case ObstacleForm::kCircle: return "circle";
+      case ObstacleForm::kPolygon: return "polygon";
+      case ObstacleForm::kBox: return "box";
+    }
+  }
+  return toString(s.obstacles[i].kind);
+}
+
+std::string obstacleKey(const Scenario& s, std::size_t i) {
+  return i < s.obstacles.size() ? "obstacles[" + std::to_string(i) + "]" : std::string("keep_in");
+}
+
+bool circleObstacles(const Scenario& s, std::vector<CircleObstacle>* out) {
+  out->clear();
+  if (s.keep_in) return false;
+  for (const Shape& o : s.obstacles) {
+    if (o.isPolygon()) {
+      out->clear();
+      return false;
+    }
+    out->push_back(o.circle);
+  }
+  return true;
 }
 
 bool parseScenario(const std::string& yaml_text, const std::string& source_name, Scenario* out, std::string* error) {

@@ -1,9 +1,11 @@
-// Scenario files (YAML, see doc/scenario_format.md): a robot, a grid step, circles, a start and a
-// goal. Reading is strict: unknown keys, missing keys and non-finite, negative or inconsistent
-// values are errors that name the key and the line.
+// Scenario files (YAML, see doc/scenario_format.md): a robot, a grid step, obstacles (circles,
+// polygons, boxes), an optional keep-in fence, a start and a goal. Reading is strict: unknown
+// keys, missing keys, invalid shapes and non-finite, negative or inconsistent values are errors
+// that name the key and the line; nothing is repaired.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +15,10 @@
 namespace scara_planner {
 
 enum class ElbowPreference { kLeft, kRight, kAuto };
+
+/// How an `obstacles` entry is written in the file (a box is stored as its polygon of 4
+/// vertices, counter-clockwise from the corner at (-w/2, -h/2) of its own frame).
+enum class ObstacleForm : std::uint8_t { kCircle, kPolygon, kBox };
 
 /// Optional per-joint limits for time parameterisation (radians based units).
 struct MotionLimits {
@@ -25,7 +31,12 @@ struct Scenario {
   std::string name;                 ///< file name or "reference"
   Robot robot;                      ///< radians, metres
   std::array<double, 2> step{0.0, 0.0};  ///< radians
-  std::vector<CircleObstacle> obstacles;
+  /// The `obstacles` list in file order: circles and polygons (boxes as 4-vertex polygons).
+  std::vector<Shape> obstacles;
+  /// How each entry of `obstacles` was written; an index without an entry here (a scenario
+  /// built in code) counts as a circle or a polygon by its shape's kind.
+  std::vector<ObstacleForm> obstacle_forms;
+  std::optional<Shape> keep_in;     ///< the fence (ShapeKind::kKeepIn), when given
   JointVector start{0.0, 0.0};      ///< radians
   std::optional<JointVector> goal;  ///< radians; absent when goal_xy is given
   std::optional<Point2> goal_xy;    ///< metres
@@ -40,6 +51,21 @@ struct Scenario {
 /// 6 deg grid, circles (0.35, 0.40, r 0.08) and (0.20, -0.42, r 0.06), start cell 1
 /// (-117, -117) deg, goal cell 1600 (117, 117) deg.
 Scenario referenceScenario();
+
+/// What the planner is given, in this order: the obstacles, then the fence. Indices into it are
+/// the obstacle indices of clearance reports (ClearanceWitness::obstacle).
+std::vector<Shape> plannerShapes(const Scenario& s);
+
+/// "circle", "polygon", "box" or "keep_in" for index i of plannerShapes(s).
+const char* obstacleKind(const Scenario& s, std::size_t i);
+
+/// The key that names index i of plannerShapes(s) in the file: "obstacles[i]" or "keep_in".
+std::string obstacleKey(const Scenario& s, std::size_t i);
+
+/// The obstacles as circles, for tools that know only circles (benchmarks against circle
+/// planners, circle references in tests). False, with *out empty, when the scenario has a
+/// polygon, a box or a fence: nothing is dropped silently.
+bool circleObstacles(const Scenario& s, std::vector<CircleObstacle>* out);
 
 /// Parses YAML text. On failure returns false and sets *error to "<source>:<line>: <message>".
 bool parseScenario(const std::string& yaml_text, const std::string& source_name, Scenario* out,

@@ -120,10 +120,13 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
   if (s == Status::kOk) {
     r.grid = planner.grid();
     std::size_t bad = 0;
-    s = planner.setObstacles(scenario.obstacles.data(), scenario.obstacles.size(), &bad);
+    const std::vector<Shape> shapes = plannerShapes(scenario);
+    s = planner.setObstacles(shapes.data(), shapes.size(), &bad);
     if (s != Status::kOk) {
       r.status = s;
-      r.message = std::string(toString(s)) + ": obstacles[" + std::to_string(bad) + "]";
+      r.message = std::string(toString(s)) + ": " + obstacleKey(scenario, bad);
+      if (bad < shapes.size() && shapeError(shapes[bad]) != ShapeError::kNone)
+        r.message += std::string(" (") + toString(shapeError(shapes[bad])) + ")";
       return r;
     }
   } else {
@@ -171,7 +174,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
     }
     if (o.status == Status::kOk) {
       o.times.path_us = microseconds(clock.search_end, clock.path_end);
-      smooth(planner.obstacleMapAsIs(), r.limits, &o);  // circles only: nothing to rasterise
+      smooth(planner.obstacleMapAsIs(), r.limits, &o);  // shape checks only: nothing to rasterise
     }
     r.times.search_us += o.times.search_us;
     if (!goal_of.empty()) {
@@ -226,7 +229,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
       return r;
     }
     const MapCollisionChecker<Planner<>::Map> checker(planner.obstacles());
-    // Bound the reporting work on maps with very many circles (the bound stays proven).
+    // Bound the reporting work on maps with very many obstacles (the bound stays proven).
     ClearanceOptions co;
     const std::size_t n = planner.obstacles().obstacleCount();
     co.max_evaluations = std::max<std::size_t>(1000, std::min<std::size_t>(co.max_evaluations, 40000000 / (n + 1)));

@@ -30,7 +30,7 @@ std::string cellTitle(const PlotData& d, int col, int row, const std::vector<uns
     const unsigned h = hits.empty() ? 0u : hits[base + k];
     if (!h) continue;
     if (!who.empty()) who += ", ";
-    who += obstacleLabel(k) + (h == 3 ? " (both links)" : h == kUpperArm ? " (upper arm)" : " (forearm)");
+    who += obstacleLabel(d, k) + (h == 3 ? " (both links)" : h == kUpperArm ? " (upper arm)" : " (forearm)");
   }
   if (!who.empty()) s += "; blocked by " + who;
   return s;
@@ -52,7 +52,7 @@ Frame frameOf(const PlotData& d) {
 
 std::pair<double, double> cspaceSize(const PlotData& d) {
   const Frame f = frameOf(d);
-  return {f.left + f.pw + 24 + 230, f.top + f.ph + 62};
+  return {f.left + f.pw + 24 + 300, f.top + f.ph + 62};
 }
 
 std::string cspaceSvg(const PlotData& d) {
@@ -125,9 +125,9 @@ std::string cspaceSvg(const PlotData& d) {
       const ObstacleCells& oc = d.attribution[k];
       const std::vector<CellRun>& runs = pass == 0 ? oc.forearm : oc.upper_arm;
       if (runs.empty()) continue;
-      w.begin("path").attr("class", pass == 0 ? "forearm-cells" : "upper-arm-cells").attr("data-obstacle", obstacleLabel(k))
+      w.begin("path").attr("class", pass == 0 ? "forearm-cells" : "upper-arm-cells").attr("data-obstacle", obstacleLabel(d, k))
           .attr("data-cells", pass == 0 ? oc.forearm_cells : oc.upper_arm_cells)
-          .attr("fill", pass == 0 ? lightColour(k) : std::string(obstacleColour(k))).attr("d", runPath(runs)).end();
+          .attr("fill", obstacleFill(d, k, pass == 0)).attr("d", runPath(runs)).end();
     }
   }
   w.end();
@@ -247,14 +247,16 @@ std::string cspaceSvg(const PlotData& d) {
   w.begin("g").attr("id", "legend");
   legendText("blocked cells by obstacle:", legend_x);
   ly += 18;
+  // The fence (last in the list) is always shown; of the obstacles, the first 12.
   const std::size_t shown = std::min<std::size_t>(d.obstacles.size(), 12);
-  for (std::size_t k = 0; k < shown; ++k) {
-    w.begin("rect").attr("x", legend_x).attr("y", ly).attr("width", 14).attr("height", 12).attr("fill", obstacleColour(k))
+  for (std::size_t j = 0; j < shown; ++j) {
+    const std::size_t k = j + 1 == shown && isFence(d, d.obstacles.size() - 1) ? d.obstacles.size() - 1 : j;
+    w.begin("rect").attr("x", legend_x).attr("y", ly).attr("width", 14).attr("height", 12).attr("fill", obstacleFill(d, k))
         .end();
     w.begin("rect").attr("x", legend_x + 16).attr("y", ly).attr("width", 14).attr("height", 12)
-        .attr("fill", lightColour(k)).end();
-    const CircleObstacle& c = d.obstacles[k];
-    legendText(obstacleLabel(k) + " (" + num(c.x, 3) + ", " + num(c.y, 3) + ") r " + num(c.radius, 3), legend_x + 36);
+        .attr("fill", obstacleFill(d, k, true)).end();
+    w.begin("text").attr("class", "legend-obstacle").attr("data-obstacle", obstacleLabel(d, k)).attr("x", legend_x + 36)
+        .attr("y", ly + 10).attr("font-size", 11).text(obstacleLabel(d, k) + ": " + obstacleDescription(d, k)).end();
     ly += 16;
   }
   if (d.obstacles.size() > shown) {

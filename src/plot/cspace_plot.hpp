@@ -1,6 +1,7 @@
 // cspace.svg: the joint-space grid (q1 across, q2 up, cell 1 bottom-left) with the blocked
-// cells coloured by obstacle (hue) and by the link that hits them (dark = upper arm, light =
-// forearm), the grid path (green, one dot per waypoint), the smoothed path (dashed), start
+// cells coloured by obstacle (hue; the keep-in fence teal) and by the link that hits them
+// (dark = upper arm, light = forearm; found per obstacle with ObstacleMap::columnRuns), the
+// legend naming each obstacle (circle, polygon, box, fence), the grid path (green, one dot per waypoint), the smoothed path (dashed), start
 // (green star) and goal (red star). The q2 = 0 line splits the left-handed (q2 < 0) from the
 // right-handed (q2 > 0) arm.
 //

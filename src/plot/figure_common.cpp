@@ -26,6 +26,11 @@ std::string lightColour(std::size_t k) {
 
 std::string obstacleLabel(std::size_t k) { return "K" + std::to_string(k + 1); }
 
+std::string obstacleFill(const PlotData& d, std::size_t k, bool light) {
+  if (isFence(d, k)) return light ? "#8cc5bd" : "#00695c";
+  return light ? lightColour(k) : std::string(obstacleColour(k));
+}
+
 double tickSpacing(double range, int max_ticks) {
   static const double kSteps[] = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5,
                                   10, 15, 30, 45, 60, 90, 180, 360};

@@ -20,6 +20,19 @@ std::string lightColour(std::size_t k);
 /// "K1", "K2", ...
 std::string obstacleLabel(std::size_t k);
 
+/// Fill of obstacle k of d in the figures: its palette colour (light: mixed with white), or
+/// teal for the keep-in fence.
+std::string obstacleFill(const PlotData& d, std::size_t k, bool light = false);
+
+/// SVG points "x,y x,y ..." of a polygon's vertices, through a metres -> pixels map.
+template <typename Map>
+std::string polygonPoints(const Shape& s, const Map& to_px) {
+  std::string p;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    p += (i ? " " : "") + num(to_px.x(s.vertices[i].x()), 2) + "," + num(to_px.y(s.vertices[i].y()), 2);
+  return p;
+}
+
 /// A "nice" tick spacing giving at most max_ticks ticks over `range`.
 double tickSpacing(double range, int max_ticks);
 

@@ -36,10 +36,12 @@ std::string indexHtml(const PlotData& d) {
   constexpr double kScale = 0.6;
   const Fig figs[] = {
       {"cspace.svg", cspaceSize(d),
-       "Joint space: blocked cells coloured by obstacle (dark: upper arm hits, light: forearm hits), grid path in "
+       "Joint space: blocked cells coloured by obstacle (the fence teal; dark: upper arm hits, light: forearm "
+       "hits), grid path in "
        "green, start green star, goal red star. Hover a cell for its id (small grids)."},
       {"workspace.svg", workspaceSize(d),
-       "Workspace: upper arm black, forearm blue, tool-tip trace green dashed; dotted circles mark each "
+       "Workspace: obstacles filled (circles, polygons, boxes), keep-in fence dashed teal with its outside "
+       "shaded; upper arm black, forearm blue, tool-tip trace green dashed; dotted circles mark each "
        "obstacle's closest approach, the tightest pose in red."},
       {"motion.svg", motionSize(d), "Motion: the arm following the timeline (SMIL animation, loops)."},
   };
@@ -52,13 +54,23 @@ std::string indexHtml(const PlotData& d) {
   for (const auto& kv : d.numbers) h += "<tr><td>" + xmlEscape(kv.first) + "</td><td>" + xmlEscape(kv.second) + "</td></tr>\n";
   h += "</table>\n";
   if (!d.obstacles.empty()) {
-    h += "<table id=\"obstacles\">\n<tr><th>obstacle</th><th>x (m)</th><th>y (m)</th><th>radius (m)</th>"
+    h += "<table id=\"obstacles\">\n<tr><th>obstacle</th><th>kind</th><th>geometry (m)</th>"
          "<th>cells hit by upper arm</th><th>cells hit by forearm</th><th>closest approach (mm)</th></tr>\n";
+    // The first 50 rows; the fence (last) is always listed.
     const std::size_t shown = d.obstacles.size() < 50 ? d.obstacles.size() : 50;
-    for (std::size_t k = 0; k < shown; ++k) {
-      const CircleObstacle& c = d.obstacles[k];
-      h += "<tr><td style=\"color:" + std::string(obstacleColour(k)) + "\">&#9632; " + obstacleLabel(k) + "</td><td>" +
-           num(c.x, 4) + "</td><td>" + num(c.y, 4) + "</td><td>" + num(c.radius, 4) + "</td>";
+    for (std::size_t j = 0; j < shown; ++j) {
+      const std::size_t k = j + 1 == shown && isFence(d, d.obstacles.size() - 1) ? d.obstacles.size() - 1 : j;
+      const Shape& o = d.obstacles[k];
+      std::string geometry;
+      if (o.isPolygon()) {
+        for (std::size_t i = 0; i < o.size(); ++i)
+          geometry += (i ? " " : "") + std::string("(") + num(o.vertices[i].x(), 4) + ", " + num(o.vertices[i].y(), 4) + ")";
+      } else {
+        geometry = "centre (" + num(o.circle.x, 4) + ", " + num(o.circle.y, 4) + "), radius " + num(o.circle.radius, 4);
+      }
+      h += "<tr class=\"obstacle\" data-obstacle=\"" + obstacleLabel(d, k) + "\"><td style=\"color:" +
+           obstacleFill(d, k) + "\">&#9632; " + obstacleLabel(d, k) + "</td><td>" +
+           xmlEscape(obstacleDescription(d, k)) + "</td><td>" + xmlEscape(geometry) + "</td>";
       if (k < d.attribution.size())
         h += "<td>" + std::to_string(d.attribution[k].upper_arm_cells) + "</td><td>" +
              std::to_string(d.attribution[k].forearm_cells) + "</td>";

@@ -91,16 +91,18 @@ void attribute(PlotData* d) {
   const double reach = d->robot.reach() + std::max(d->robot.link_radius[0], d->robot.link_radius[1]) + d->clearance;
   d->attribution.resize(d->obstacles.size());
   for (std::size_t k = 0; k < d->obstacles.size(); ++k) {
-    const CircleObstacle& c = d->obstacles[k];
+    const Shape& shape = d->obstacles[k];
     ObstacleCells& out = d->attribution[k];
-    if (std::hypot(c.x, c.y) - c.radius >= reach) continue;  // out of reach: nothing to ask
+    bool bounded = true;
+    const CircleObstacle c = boundingCircle(shape, &bounded);
+    if (bounded && std::hypot(c.x, c.y) - c.radius >= reach) continue;  // out of reach: nothing to ask
     RunMerger upper(&out.upper_arm), fore(&out.forearm);
     std::vector<std::pair<int, int>> spans;
     // columnRuns may report overlapping runs within one column (one per q2 span of the
-    // circle); they are merged first so that every cell is drawn and counted once.
+    // shape); they are merged first so that every cell is drawn and counted once.
     auto addColumn = [&](int col, unsigned links, RunMerger* merger, std::size_t* cells) {
       spans.clear();
-      map.columnRuns(c, col, links, [&](int first, int last) { spans.emplace_back(first, last); });
+      map.columnRuns(shape, col, links, [&](int first, int last) { spans.emplace_back(first, last); });
       std::sort(spans.begin(), spans.end());
       for (std::size_t i = 0; i < spans.size();) {
         int first = spans[i].first, last = spans[i].second;
@@ -140,38 +142,86 @@ void buildTimeline(PlotData* d) {
     d->timeline.push_back(TimedPose{d->duration * static_cast<double>(i) / n, pts[i]});
 }
 
+/// Closest points of the segments [a, b] and [c, e]: *p on the first, *q on the second.
+void closestPoints(const Point2& a, const Point2& b, const Point2& c, const Point2& e, Point2* p, Point2* q) {
+  auto project = [](const Point2& x, const Point2& s0, const Point2& s1) {
+    const Point2 d = s1 - s0;
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((x - s0).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return Point2(s0 + u * d);
+  };
+  // Crossing segments meet at one point; otherwise the closest pair has an end point in it.
+  const Point2 r = b - a, s = e - c;
+  const double den = r.x() * s.y() - r.y() * s.x();
+  if (den != 0.0) {
+    const Point2 ca = c - a;
+    const double t = (ca.x() * s.y() - ca.y() * s.x()) / den, u = (ca.x() * r.y() - ca.y() * r.x()) / den;
+    if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) {
+      *p = *q = a + t * r;
+      return;
+    }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Point2& on_first, const Point2& on_second) {
+    const double dist = (on_first - on_second).norm();
+    if (dist < best) {
+      best = dist;
+      *p = on_first;
+      *q = on_second;
+    }
+  };
+  consider(a, project(a, c, e));
+  consider(b, project(b, c, e));
+  consider(project(c, a, b), c);
+  consider(project(e, a, b), e);
+}
+
 void findApproaches(PlotData* d) {
   d->approaches.assign(d->obstacles.size(), Approach{});
   d->tightest = Approach{};
   if (d->obstacles.empty()) return;
-  const std::size_t max_points =
-      std::max<std::size_t>(200, std::min<std::size_t>(20000, 20000000 / d->obstacles.size()));
+  std::size_t work = 0;  // vertices (a circle counts as one) per sample
+  for (const Shape& s : d->obstacles) work += s.isPolygon() ? s.size() : 1;
+  const std::size_t max_points = std::max<std::size_t>(200, std::min<std::size_t>(20000, 20000000 / work));
   const std::vector<TimedPose> samples = denseTimeline(*d, degToRad(0.25), max_points);
   for (const TimedPose& s : samples) {
     const ArmPose pose = forwardKinematics(d->robot, s.q);
     const Point2 ends[3] = {Point2::Zero(), pose.elbow, pose.tip};
     for (std::size_t k = 0; k < d->obstacles.size(); ++k) {
-      const CircleObstacle& c = d->obstacles[k];
-      const Point2 centre(c.x, c.y);
+      const Shape& shape = d->obstacles[k];
       for (int link = 0; link < 2; ++link) {
+        // The report's measure (surface of the link to the forbidden region; negative inside).
+        const double dist = linkMargin(shape, pose, link, d->robot.link_radius[link]);
+        Approach& ap = d->approaches[k];
+        if (ap.valid && !(dist < ap.distance)) continue;
         const Point2& a = ends[link];
         const Point2& b = ends[link + 1];
-        const Point2 ab = b - a;
-        const double len2 = ab.squaredNorm();
-        double u = len2 > 0.0 ? (centre - a).dot(ab) / len2 : 0.0;
-        u = std::clamp(u, 0.0, 1.0);
-        const Point2 p = a + u * ab;
-        const double dist = (centre - p).norm() - c.radius - d->robot.link_radius[link];
-        Approach& ap = d->approaches[k];
-        if (!ap.valid || dist < ap.distance) {
-          ap.valid = true;
-          ap.obstacle = static_cast<int>(k);
-          ap.link = link == 0 ? kUpperArm : kForearm;
-          ap.distance = dist;
-          ap.t = s.t;
-          ap.q = s.q;
-          ap.on_link = p;
+        Point2 on_link = a, on_obstacle = a;
+        if (shape.isPolygon()) {
+          double best = std::numeric_limits<double>::infinity();
+          for (std::size_t i = 0; i < shape.size(); ++i) {
+            Point2 p, q;
+            closestPoints(a, b, shape.vertices[i], shape.vertices[(i + 1) % shape.size()], &p, &q);
+            if ((p - q).norm() < best) {
+              best = (p - q).norm();
+              on_link = p;
+              on_obstacle = q;
+            }
+          }
+        } else {
+          const Point2 centre(shape.circle.x, shape.circle.y);
+          closestPoints(a, b, centre, centre, &on_link, &on_obstacle);
+          const Point2 away = on_link - centre;
+          on_obstacle = centre + shape.circle.radius * (away.norm() > 0.0 ? Point2(away.normalized()) : Point2(1, 0));
         }
+        ap.valid = true;
+        ap.obstacle = static_cast<int>(k);
+        ap.link = link == 0 ? kUpperArm : kForearm;
+        ap.distance = dist;
+        ap.t = s.t;
+        ap.q = s.q;
+        ap.on_link = on_link;
+        ap.on_obstacle = on_obstacle;
       }
     }
   }
@@ -221,7 +271,12 @@ void fillNumbers(PlotData* d, const RunReport& r) {
                                              static_cast<double>(d->grid.cellCount())) +
                              " %)");
   }
-  add("obstacles", std::to_string(d->obstacles.size()) + ", clearance " + fmt("%.4g", d->clearance) + " m");
+  {
+    std::size_t n_obstacles = 0;
+    for (const std::string& k : d->obstacle_kinds) n_obstacles += k != "keep_in";
+    add("obstacles", std::to_string(n_obstacles) + (n_obstacles == d->obstacles.size() ? "" : " and a keep-in fence") +
+                         ", clearance " + fmt("%.4g", d->clearance) + " m");
+  }
   add("start", deg(d->start) + (d->start_cell ? ", cell " + std::to_string(d->start_cell) : std::string()));
   if (d->has_goal) add("goal", deg(d->goal) + (d->goal_cell ? ", cell " + std::to_string(d->goal_cell) : std::string()));
   if (d->path_found) {
@@ -252,13 +307,13 @@ void fillNumbers(PlotData* d, const RunReport& r) {
                                 : "uniform time per waypoint (no timed trajectory in the report), " +
                                       fmt("%.3f", d->duration) + " s");
   if (d->tightest.valid)
-    add("closest approach (sampled)", fmt("%.1f", 1000.0 * d->tightest.distance) + " mm to K" +
-                                         std::to_string(d->tightest.obstacle + 1) + " (" +
+    add("closest approach (sampled)", fmt("%.1f", 1000.0 * d->tightest.distance) + " mm to " +
+                                         obstacleLabel(*d, static_cast<std::size_t>(d->tightest.obstacle)) + " (" +
                                          (d->tightest.link == kUpperArm ? "upper arm" : "forearm") + ") at " +
                                          deg(d->tightest.q));
   if (d->has_report_clearance)
-    add("min clearance (report)", fmt("%.2f", 1000.0 * d->report_min_clearance) + " mm to K" +
-                                      std::to_string(d->report_clearance_obstacle + 1) + " (" +
+    add("min clearance (report)", fmt("%.2f", 1000.0 * d->report_min_clearance) + " mm to " +
+                                      obstacleLabel(*d, static_cast<std::size_t>(d->report_clearance_obstacle)) + " (" +
                                       (d->report_clearance_link == kUpperArm ? "upper arm" : "forearm") + ") at t = " +
                                       fmt("%.3f", d->report_clearance_t) + " s, " + deg(d->report_clearance_q) +
                                       (r.clearance.exact ? "" : " (not exact: evaluation budget ran out)"));
@@ -269,6 +324,28 @@ void fillNumbers(PlotData* d, const RunReport& r) {
 }
 
 }  // namespace
+
+std::string obstacleLabel(const PlotData& d, std::size_t k) {
+  if (isFence(d, k)) return "fence";
+  return "K" + std::to_string(k + 1);
+}
+
+std::string obstacleDescription(const PlotData& d, std::size_t k) {
+  if (k >= d.obstacles.size()) return "";
+  const Shape& s = d.obstacles[k];
+  const std::string kind = k < d.obstacle_kinds.size() ? d.obstacle_kinds[k] : toString(s.kind);
+  auto g = [](double v) { return fmt("%.4g", v); };
+  if (!s.isPolygon()) return "circle (" + g(s.circle.x) + ", " + g(s.circle.y) + ") r " + g(s.circle.radius);
+  if (s.keepIn()) return "keep-in fence, " + std::to_string(s.size()) + " vertices";
+  if (kind == "box" && s.size() == 4) {
+    // Vertices 0 -> 1 run along the box's own x axis (its width), 1 -> 2 along its height.
+    const Point2 c = 0.25 * (s.vertices[0] + s.vertices[1] + s.vertices[2] + s.vertices[3]);
+    const Point2 e = s.vertices[1] - s.vertices[0];
+    return "box " + g(e.norm()) + " x " + g((s.vertices[2] - s.vertices[1]).norm()) + " at (" + g(c.x()) + ", " +
+           g(c.y()) + "), yaw " + fmt("%.4g", radToDeg(std::atan2(e.y(), e.x()))) + " deg";
+  }
+  return "polygon, " + std::to_string(s.size()) + " vertices";
+}
 
 PlotData plotDataFrom(const RunReport& r) {
   PlotData d;
@@ -285,7 +362,8 @@ PlotData plotDataFrom(const RunReport& r) {
   d.mode = r.options.cell_mode;
   d.grid = r.grid;
   d.has_grid = r.grid.cellCount() > 0;
-  d.obstacles = r.scenario.obstacles;
+  d.obstacles = plannerShapes(r.scenario);
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) d.obstacle_kinds.push_back(obstacleKind(r.scenario, k));
   d.blocked_cells = r.blocked_cells;
   d.blocked_runs = runsOfIds(r.grid, r.blocked_cell_ids);
   d.start = r.scenario.start;

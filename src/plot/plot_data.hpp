@@ -25,7 +25,8 @@ struct CellRun {
   std::size_t cells() const { return static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols); }
 };
 
-/// The cells one circle blocks, split by the link that hits it (a cell can be in both).
+/// The cells one obstacle (or the fence) blocks, split by the link that hits it (a cell can be
+/// in both).
 struct ObstacleCells {
   std::vector<CellRun> upper_arm;  ///< merged across equal neighbouring columns
   std::vector<CellRun> forearm;
@@ -49,6 +50,7 @@ struct Approach {
   double t = 0.0;            ///< time on the motion timeline (s)
   JointVector q{0.0, 0.0};
   Point2 on_link{0.0, 0.0};  ///< closest point of the link's centre segment
+  Point2 on_obstacle{0.0, 0.0};  ///< closest point of the obstacle's boundary
 };
 
 struct PlotData {
@@ -63,13 +65,17 @@ struct PlotData {
   CellMode mode = CellMode::kConservative;
   bool has_grid = false;   ///< false when the run failed before the grid existed
   GridGeometry grid;
-  std::vector<CircleObstacle> obstacles;
+  /// What the planner was given (plannerShapes of the scenario): the obstacles in file order
+  /// (K1, K2, ...), then the keep-in fence when there is one (labelled "fence").
+  std::vector<Shape> obstacles;
+  /// Parallel to obstacles: "circle", "polygon", "box" or "keep_in" (how the file wrote it).
+  std::vector<std::string> obstacle_kinds;
 
   /// The planner's C-space (from the report): per-column runs of blocked cells, ascending
   /// column then row; the sum of their cells is blocked_cells.
   std::size_t blocked_cells = 0;
   std::vector<CellRun> blocked_runs;
-  /// Which circle and link blocks what (recomputed with ObstacleMap::columnRuns). Empty and
+  /// Which obstacle and link blocks what (recomputed with ObstacleMap::columnRuns). Empty and
   /// attribution_complete == false when skipped for size (see kMaxAttributionWork).
   std::vector<ObstacleCells> attribution;
   bool attribution_complete = false;
@@ -117,6 +123,16 @@ struct PlotData {
 /// Upper bound on obstacles x columns for the link attribution (about 0.1 s of work per
 /// million); above it the C-space figure shows the planner's blocked cells in one colour.
 constexpr std::size_t kMaxAttributionWork = 20000000;
+
+/// "K1", "K2", ... for the obstacles, "fence" for the keep-in fence.
+std::string obstacleLabel(const PlotData& d, std::size_t k);
+
+/// One line on obstacle k: "circle (0.35, 0.4) r 0.08", "polygon, 5 vertices",
+/// "box 0.12 x 0.6 at (0.47, -0.05), yaw 0 deg" (metres), "keep-in fence, 4 vertices".
+std::string obstacleDescription(const PlotData& d, std::size_t k);
+
+/// Is obstacle k the keep-in fence?
+inline bool isFence(const PlotData& d, std::size_t k) { return k < d.obstacles.size() && d.obstacles[k].keepIn(); }
 
 /// Fills PlotData from a run. Never fails: missing parts are left empty.
 PlotData plotDataFrom(const RunReport& report);

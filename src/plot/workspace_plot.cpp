@@ -12,7 +12,10 @@ WorkspaceFrame WorkspaceFrame::fit(const PlotData& d) {
   WorkspaceFrame f;
   const double reach = d.robot.reach() + std::max(d.robot.link_radius[0], d.robot.link_radius[1]);
   double extent = reach;
-  for (const CircleObstacle& c : d.obstacles) extent = std::max(extent, std::hypot(c.x, c.y) + c.radius + d.clearance);
+  for (const Shape& o : d.obstacles) {
+    if (!o.isPolygon()) extent = std::max(extent, std::hypot(o.circle.x, o.circle.y) + o.circle.radius + d.clearance);
+    for (std::size_t i = 0; i < o.size(); ++i) extent = std::max(extent, o.vertices[i].norm() + d.clearance);
+  }
   extent = std::min(extent, 2.0 * reach) * 1.06;  // farther obstacles are clipped
   f.s = 0.5 * f.size / extent;
   f.cx = f.left + 0.5 * f.size;
@@ -76,22 +79,67 @@ void drawWorkspaceScene(SvgWriter& w, const PlotData& d, const WorkspaceFrame& f
   // Base.
   w.begin("circle").attr("cx", f.x(0)).attr("cy", f.y(0)).attr("r", 5).attr("fill", "#444444").end();
 
-  // Obstacles.
-  w.begin("g").attr("id", "obstacles").attr("data-obstacles", d.obstacles.size());
+  // The keep-in fence: its outside shaded, its outline dashed (and, with a clearance, the band
+  // inside it the links must keep out of).
   for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
-    const CircleObstacle& c = d.obstacles[k];
-    const char* col = obstacleColour(k);
-    w.begin("g").attr("class", "obstacle").attr("data-obstacle", obstacleLabel(k));
-    w.textElement("title", obstacleLabel(k) + ": centre (" + num(c.x, 4) + ", " + num(c.y, 4) + ") m, radius " +
-                               num(c.radius, 4) + " m");
+    if (!isFence(d, k)) continue;
+    const Shape& fence = d.obstacles[k];
+    const std::string col = obstacleFill(d, k);
+    w.begin("g").attr("id", "keep-in").attr("class", "fence").attr("data-obstacle", obstacleLabel(d, k))
+        .attr("data-vertices", fence.size());
+    w.textElement("title", "fence: " + obstacleDescription(d, k) + "; every link stays inside");
+    const std::string pts = polygonPoints(fence, f);
+    w.begin("path").attr("class", "outside-fence")
+        .attr("d", "M" + num(f.left) + " " + num(f.top) + "h" + num(f.size) + "v" + num(f.size) + "h-" + num(f.size) +
+                       "Z M" + pts + "Z")
+        .attr("fill", col).attr("fill-opacity", 0.1).attr("fill-rule", "evenodd").attr("stroke", "none").end();
     if (d.clearance > 0.0)
-      w.begin("circle").attr("cx", f.x(c.x)).attr("cy", f.y(c.y)).attr("r", (c.radius + d.clearance) * f.s).attr("fill", "none")
-          .attr("stroke", col).attr("stroke-dasharray", "3 3").end();
-    w.begin("circle").attr("cx", f.x(c.x)).attr("cy", f.y(c.y)).attr("r", std::max(0.5, c.radius * f.s)).attr("fill", col)
-        .attr("fill-opacity", 0.35).attr("stroke", col).attr("stroke-width", 1.5).end();
+      w.begin("polygon").attr("class", "clearance-band").attr("points", pts).attr("fill", "none").attr("stroke", col)
+          .attr("stroke-opacity", 0.2).attr("stroke-width", 2.0 * d.clearance * f.s).attr("stroke-linejoin", "round").end();
+    w.begin("polygon").attr("class", "fence-outline").attr("points", pts).attr("fill", "none").attr("stroke", col)
+        .attr("stroke-width", 2).attr("stroke-dasharray", "9 5").end();
+    w.end();
+  }
+
+  // Obstacles: circles as circles, polygons and boxes as filled polygons.
+  std::size_t n_obstacles = 0;
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) n_obstacles += !isFence(d, k);
+  w.begin("g").attr("id", "obstacles").attr("data-obstacles", n_obstacles);
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
+    if (isFence(d, k)) continue;
+    const Shape& o = d.obstacles[k];
+    const std::string col = obstacleFill(d, k);
+    const std::string kind = k < d.obstacle_kinds.size() ? d.obstacle_kinds[k] : toString(o.kind);
+    w.begin("g").attr("class", "obstacle").attr("data-obstacle", obstacleLabel(d, k)).attr("data-kind", kind);
+    w.textElement("title", obstacleLabel(d, k) + ": " + obstacleDescription(d, k));
+    Point2 label_at;
+    if (o.isPolygon()) {
+      const std::string pts = polygonPoints(o, f);
+      // A stroke of width 2 c centred on the outline, with round joins, covers exactly the
+      // points within c of the polygon outside it: the clearance the links keep.
+      if (d.clearance > 0.0)
+        w.begin("polygon").attr("class", "clearance-band").attr("points", pts).attr("fill", "none").attr("stroke", col)
+            .attr("stroke-opacity", 0.25).attr("stroke-width", 2.0 * d.clearance * f.s).attr("stroke-linejoin", "round")
+            .end();
+      w.begin("polygon").attr("class", "obstacle-shape").attr("points", pts).attr("data-vertices", o.size())
+          .attr("fill", col).attr("fill-opacity", 0.35).attr("stroke", col).attr("stroke-width", 1.5)
+          .attr("stroke-linejoin", "round").end();
+      label_at = Point2::Zero();
+      for (std::size_t i = 0; i < o.size(); ++i) label_at += o.vertices[i];
+      label_at /= static_cast<double>(o.size());
+    } else {
+      const CircleObstacle& c = o.circle;
+      if (d.clearance > 0.0)
+        w.begin("circle").attr("cx", f.x(c.x)).attr("cy", f.y(c.y)).attr("r", (c.radius + d.clearance) * f.s)
+            .attr("fill", "none").attr("stroke", col).attr("stroke-dasharray", "3 3").end();
+      w.begin("circle").attr("class", "obstacle-shape").attr("cx", f.x(c.x)).attr("cy", f.y(c.y))
+          .attr("r", std::max(0.5, c.radius * f.s)).attr("fill", col).attr("fill-opacity", 0.35).attr("stroke", col)
+          .attr("stroke-width", 1.5).end();
+      label_at = Point2(c.x, c.y);
+    }
     if (d.obstacles.size() <= 30)
-      w.begin("text").attr("x", f.x(c.x)).attr("y", f.y(c.y) + 4).attr("font-size", 12).attr("text-anchor", "middle")
-          .attr("font-weight", "bold").attr("fill", "#222222").text(obstacleLabel(k)).end();
+      w.begin("text").attr("x", f.x(label_at.x())).attr("y", f.y(label_at.y()) + 4).attr("font-size", 12)
+          .attr("text-anchor", "middle").attr("font-weight", "bold").attr("fill", "#222222").text(obstacleLabel(d, k)).end();
     w.end();
   }
   w.end();
@@ -140,7 +188,9 @@ std::string workspaceSvg(const PlotData& d) {
   const double legend_x = f.left + f.size + 24;
   const double width = workspaceSize(d).first, height = workspaceSize(d).second;
   SvgWriter w(width, height);
-  w.attr("data-figure", "workspace").attr("data-obstacles", d.obstacles.size()).attr("data-poses", kWorkspacePoses)
+  std::size_t fences = 0;
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) fences += isFence(d, k);
+  w.attr("data-figure", "workspace").attr("data-obstacles", d.obstacles.size() - fences).attr("data-fence", fences).attr("data-poses", kWorkspacePoses)
       .attr("data-elbow-flips", d.elbow_flips.size()).attr("data-status", d.status_key);
   w.textElement("title", "Workspace of " + d.name);
   w.begin("rect").attr("width", width).attr("height", height).attr("fill", "#ffffff").end();
@@ -159,20 +209,22 @@ std::string workspaceSvg(const PlotData& d) {
   if (near.size() > 6) near.resize(6);
   w.begin("g").attr("id", "clearance").attr("data-circles", near.size());
   for (const Approach* a : near) {
-    const CircleObstacle& c = d.obstacles[static_cast<std::size_t>(a->obstacle)];
-    const double r = c.radius + std::max(0.0, a->distance);
-    w.begin("circle").attr("class", "clearance-circle").attr("cx", f.x(c.x)).attr("cy", f.y(c.y)).attr("r", r * f.s)
-        .attr("fill", "none").attr("stroke", a == near.front() ? "#d62020" : "#666666").attr("stroke-width", 1)
-        .attr("stroke-dasharray", "2 2");
-    w.textElement("title", obstacleLabel(static_cast<std::size_t>(a->obstacle)) + ": closest approach " +
-                               num(1000.0 * a->distance, 1) + " mm (" + (a->link == kUpperArm ? "upper arm" : "forearm") +
-                               ") at t = " + num(a->t, 3) + " s");
+    const std::size_t k = static_cast<std::size_t>(a->obstacle);
+    const Shape& o = d.obstacles[k];
+    const Point2 away = a->on_link - a->on_obstacle;
+    const Point2 dir = away.norm() > 0 ? Point2(away.normalized()) : Point2(1, 0);
+    // A circle gets its clearance circle (radius + distance); a polygon or the fence a circle
+    // of radius `distance` about its closest point, which reaches the link's surface.
+    const Point2 centre = o.isPolygon() ? a->on_obstacle : Point2(o.circle.x, o.circle.y);
+    const double r = (o.isPolygon() ? 0.0 : o.circle.radius) + std::max(0.0, a->distance);
+    w.begin("circle").attr("class", "clearance-circle").attr("cx", f.x(centre.x())).attr("cy", f.y(centre.y()))
+        .attr("r", r * f.s).attr("fill", "none").attr("stroke", a == near.front() ? "#d62020" : "#666666")
+        .attr("stroke-width", 1).attr("stroke-dasharray", "2 2");
+    w.textElement("title", obstacleLabel(d, k) + ": closest approach " + num(1000.0 * a->distance, 1) + " mm (" +
+                               (a->link == kUpperArm ? "upper arm" : "forearm") + ") at t = " + num(a->t, 3) + " s");
     w.end();
-    // Closest points: on the link's centre line, and on the obstacle's surface.
-    const Point2 centre(c.x, c.y);
-    const Point2 dir = (a->on_link - centre).norm() > 0 ? Point2((a->on_link - centre).normalized()) : Point2(1, 0);
-    const Point2 surf = centre + c.radius * dir;
-    w.begin("line").attr("x1", f.x(surf.x())).attr("y1", f.y(surf.y())).attr("x2", f.x(a->on_link.x()))
+    // Closest points: on the link's centre line, and on the obstacle's boundary.
+    w.begin("line").attr("x1", f.x(a->on_obstacle.x())).attr("y1", f.y(a->on_obstacle.y())).attr("x2", f.x(a->on_link.x()))
         .attr("y2", f.y(a->on_link.y())).attr("stroke", "#d62020").attr("stroke-width", 1.2).end();
     const Point2 lab = centre + (r + 0.02) * dir;
     w.begin("text").attr("x", f.x(lab.x())).attr("y", f.y(lab.y())).attr("font-size", 11).attr("fill", "#b01010")
@@ -224,7 +276,7 @@ std::string workspaceSvg(const PlotData& d) {
   ly += 18;
   if (d.tightest.valid) {
     swatch("#d62020", nullptr, 2.5);
-    text("tightest: " + num(1000.0 * d.tightest.distance, 1) + " mm, " + obstacleLabel(static_cast<std::size_t>(d.tightest.obstacle)) +
+    text("tightest: " + num(1000.0 * d.tightest.distance, 1) + " mm, " + obstacleLabel(d, static_cast<std::size_t>(d.tightest.obstacle)) +
              " " + (d.tightest.link == kUpperArm ? "upper arm" : "forearm"),
          legend_x + 36);
     ly += 18;
@@ -237,6 +289,22 @@ std::string workspaceSvg(const PlotData& d) {
   if (d.clearance > 0.0) {
     swatch("#555555", "3 3", 1);
     text("required clearance " + num(1000.0 * d.clearance, 1) + " mm", legend_x + 36);
+    ly += 18;
+  }
+  bool any_polygon = false, fence = false;
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
+    fence = fence || isFence(d, k);
+    any_polygon = any_polygon || (d.obstacles[k].isPolygon() && !isFence(d, k));
+  }
+  if (any_polygon) {
+    w.begin("path").attr("d", "M" + num(legend_x) + " " + num(ly + 12) + "l6 -12h16l6 12z").attr("fill", obstacleColour(0))
+        .attr("fill-opacity", 0.35).attr("stroke", obstacleColour(0)).end();
+    text("polygon / box obstacle (K1, K2, ...)", legend_x + 36);
+    ly += 18;
+  }
+  if (fence) {
+    swatch(obstacleFill(d, d.obstacles.size() - 1).c_str(), "9 5", 2);
+    text("keep-in fence (links stay inside)", legend_x + 36);
     ly += 18;
   }
   w.begin("path").attr("d", "M" + num(legend_x) + " " + num(ly) + "h28v12h-28z").attr("fill", "#f3f0e6").attr("stroke", "#b9ad86")

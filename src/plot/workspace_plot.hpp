@@ -1,9 +1,11 @@
-// workspace.svg: the XY plane seen from above (+Y up): reach annulus, obstacles K1.. (with the
-// clearance they must keep, dashed), the arm at evenly spaced times along the motion (upper arm
-// black, forearm blue), the tool-tip trace (green dashed) and, where the motion comes closest to
-// each obstacle, a clearance circle (obstacle radius + closest distance) with the distance; the
-// overall tightest pose is drawn in red. Elbow flips (q2 crossing 0) are drawn in orange.
-// Machine-checkable data on the root: data-poses, data-trace-points, data-obstacles.
+// workspace.svg: the XY plane seen from above (+Y up): reach annulus, obstacles K1.. (circles,
+// and polygons and boxes as filled polygons, each with the clearance band it must keep), the
+// keep-in fence as a dashed outline with its outside shaded, the arm at evenly spaced times
+// along the motion (upper arm black, forearm blue), the tool-tip trace (green dashed) and,
+// where the motion comes closest to each obstacle, a clearance circle that reaches the link
+// with the distance; the overall tightest pose is drawn in red. Elbow flips (q2 crossing 0)
+// are drawn in orange. Machine-checkable data on the root: data-poses, data-obstacles,
+// data-fence; each obstacle's <g class="obstacle"> has data-obstacle and data-kind.
 #pragma once
 
 #include <string>

@@ -350,7 +350,7 @@ TEST(ScenarioRunTest, RandomCartesianScenes) {
     Scenario sc = referenceScenario();
     sc.name = "random " + std::to_string(trial);
     sc.obstacles.clear();
-    for (int i = 0; i < 1 + trial % 4; ++i) sc.obstacles.push_back(CircleObstacle{pos(rng), pos(rng), rad(rng)});
+    for (int i = 0; i < 1 + trial % 4; ++i) sc.obstacles.push_back(Shape::makeCircle(pos(rng), pos(rng), rad(rng)));
     sc.clearance = clr(rng);
     sc.start = JointVector(ang(rng), ang(rng));
     const Point2 tip = forwardKinematics(sc.robot, JointVector(ang(rng), ang(rng))).tip;

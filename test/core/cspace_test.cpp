@@ -99,7 +99,7 @@ TEST(CSpace, ClearanceActsLikeLargerObstacles) {
   sp::Scenario s = sp::referenceScenario();
   s.clearance = 0.02;
   sp::Scenario inflated = sp::referenceScenario();
-  for (auto& c : inflated.obstacles) c.radius += 0.02;
+  for (auto& c : inflated.obstacles) c.circle.radius += 0.02;
   sp::PlannerConfig a, b;
   a.cspace.clearance = 0.02;
   sp::Planner<> pa, pb;

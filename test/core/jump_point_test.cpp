@@ -582,7 +582,8 @@ TEST(JumpPoint, PlannerRebuildsItsCopiesWhenTheObstaclesChange) {
   const double before = r.cost;
   ASSERT_EQ(p.plan(a, b, &r), sp::Status::kOk);  // unchanged map: copies reused, same answer
   EXPECT_EQ(r.cost, before);
-  std::vector<sp::CircleObstacle> cs = s.obstacles;
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  std::vector<sp::CircleObstacle> cs = {s.obstacles[0].circle, s.obstacles[1].circle};
   sp::ObstacleId id = 0;
   const sp::CircleObstacle extra{0.4, -0.2, 0.06};
   ASSERT_EQ(p.obstacles().add(extra, &id), sp::Status::kOk);
@@ -599,8 +600,8 @@ TEST(JumpPoint, PlannerRebuildsItsCopiesWhenTheObstaclesChange) {
   ASSERT_EQ(p.plan(a, b, &r), sp::Status::kOk);
   EXPECT_NEAR(r.cost, before, 1e-12);
   // Each change moves the optimum, so a stale copy could not have passed.
-  const double with_extra = fresh(std::vector<sp::CircleObstacle>{s.obstacles[0], s.obstacles[1], extra});
-  const double with_moved = fresh(std::vector<sp::CircleObstacle>{s.obstacles[0], s.obstacles[1], moved});
+  const double with_extra = fresh(std::vector<sp::CircleObstacle>{s.obstacles[0].circle, s.obstacles[1].circle, extra});
+  const double with_moved = fresh(std::vector<sp::CircleObstacle>{s.obstacles[0].circle, s.obstacles[1].circle, moved});
   EXPECT_GT(with_extra, before + 1e-6);
   EXPECT_GT(with_moved, before + 1e-6);
   EXPECT_GT(std::fabs(with_extra - with_moved), 1e-6);

@@ -407,7 +407,7 @@ TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
   EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u);
   // A change through obstacleMapAsIs() is deferred too: nothing rasterised until plan(), which
   // then agrees with the eager planner after the same change.
-  sp::CircleObstacle moved = s.obstacles[0];
+  sp::CircleObstacle moved = s.obstacles[0].circle;
   moved.x += 0.02;
   ASSERT_EQ(lazy.obstacleMapAsIs().move(0, moved), sp::Status::kOk);
   ASSERT_EQ(eager.obstacles().move(0, moved), sp::Status::kOk);

@@ -30,8 +30,9 @@ using oracle_adapters::disksOf;
 using oracle_adapters::testSeed;
 
 /// Every point inside the limits, every segment proven free by the oracle (margin >= -1e-9).
-template <typename Points>
-void expectValidPolyline(const Points& pts, const Robot& robot, const std::vector<CircleObstacle>& circles, double clearance,
+/// Obstacles: circles, or a scenario's (circle-only) obstacle list.
+template <typename Points, typename Obstacles>
+void expectValidPolyline(const Points& pts, const Robot& robot, const Obstacles& circles, double clearance,
                          const std::string& what) {
   const ora::Arm arm = armOf(robot);
   const auto disks = disksOf(circles);
@@ -228,7 +229,7 @@ TEST(ShortcutTest, EdgeCasesAndBudget) {
   EXPECT_TRUE(st.budget_exhausted);
   EXPECT_LE(st.checks, 5u);
   EXPECT_LE(polylineLength(out), grid.length + 1e-12);
-  expectValidPolyline(out, cfg.robot, {circles[0], circles[1]}, 0.0, "budget");
+  expectValidPolyline(out, cfg.robot, std::vector<CircleObstacle>{circles[0], circles[1]}, 0.0, "budget");
   // Fixed output too small for the input.
   Buffer<JointVector, 8> small;
   EXPECT_EQ(shortenPath(checker, grid.waypoints, ShortcutOptions{}, &small), Status::kCapacityExceeded);

@@ -64,6 +64,17 @@ inline std::vector<ref::RefCircle> toRef(const std::vector<sp::CircleObstacle>& 
   return o;
 }
 
+/// The circles of a scenario's obstacle list (a test failure for a polygon or box: the circle
+/// reference knows only circles).
+inline std::vector<ref::RefCircle> toRef(const std::vector<sp::Shape>& shapes) {
+  std::vector<ref::RefCircle> o;
+  for (const auto& s : shapes) {
+    EXPECT_FALSE(s.isPolygon()) << "the circle reference was given a " << sp::toString(s.kind);
+    o.push_back(ref::RefCircle{s.circle.x, s.circle.y, s.circle.radius});
+  }
+  return o;
+}
+
 /// Seed from SCARA_TEST_SEED or a fixed default; printed so a failure can be replayed.
 inline unsigned testSeed(unsigned fallback) {
   const char* env = std::getenv("SCARA_TEST_SEED");
@@ -92,7 +103,7 @@ inline sp::Scenario randomScenario(std::mt19937& rng) {
   for (int i = 0; i < n_obs; ++i) {
     const double d = reach * (0.05 + 1.1 * u(rng));
     const double a = sp::kTwoPi * u(rng);
-    s.obstacles.push_back(sp::CircleObstacle{d * std::cos(a), d * std::sin(a), reach * 0.15 * u(rng)});
+    s.obstacles.push_back(sp::Shape::makeCircle(d * std::cos(a), d * std::sin(a), reach * 0.15 * u(rng)));
   }
   auto randomQ = [&]() {
     return sp::JointVector(s.robot.limits[0].lower + u(rng) * s.robot.limits[0].width(),

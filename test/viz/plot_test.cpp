@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include "plot/workspace_plot.hpp"
 #include "plot/write_plots.hpp"
 #include "scenario_runner.hpp"
+#include "cli/workcell_geometry.hpp"
 #include "xml_check.hpp"
 
 namespace {
@@ -219,7 +221,7 @@ TEST_P(Figures, CspaceDrawsExactlyTheBlockedCellsAndThePath) {
       for (const auto& c : pc) covered.insert(g.id(Cell{c.first, c.second}));
     }
     EXPECT_EQ(std::vector<CellId>(covered.begin(), covered.end()), report_.blocked_cell_ids);
-    EXPECT_LE(obstacles_seen.size(), report_.scenario.obstacles.size());
+    EXPECT_LE(obstacles_seen.size(), plannerShapes(report_.scenario).size());  // the fence included
   }
 
   // Path: one dot per waypoint, at the waypoint's joint angles.
@@ -371,12 +373,218 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"011_center_only.yaml", CellMode::kCenter},
                       Case{"012_start_eq_goal.yaml", CellMode::kConservative},
                       Case{"013_start_blocked.yaml", CellMode::kConservative},
-                      Case{"014_big_grid.yaml", CellMode::kConservative}),
+                      Case{"014_big_grid.yaml", CellMode::kConservative},
+                      Case{"workcell/pick_place_cell.yaml", CellMode::kConservative},
+                      Case{"workcell/000_mixed.yaml", CellMode::kConservative},
+                      Case{"workcell/003_collide_goal.yaml", CellMode::kConservative},
+                      Case{"workcell/011_keep_in.yaml", CellMode::kCenter}),
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = i.param.file ? i.param.file : "reference";
       n = n.substr(0, n.find('.'));
+      for (char& ch : n)
+        if (ch == '/') ch = '_';
       return n + (i.param.mode == CellMode::kCenter ? "_center" : "");
     });
+
+// ---------------------------------------------------------------------------------------------
+// Workcells: the polygons, boxes and fence drawn where the file puts them (read independently
+// with cli/workcell_geometry.hpp; pixels mapped back to metres with the figures' own frame).
+
+namespace wg = workcell_geometry;
+
+std::vector<wg::P> svgPoints(const std::string& s, const plot::WorkspaceFrame& f) {
+  std::vector<wg::P> out;
+  for (const auto& p : polylinePoints(s)) out.push_back(wg::P{(p.first - f.cx) / f.s, (f.cy - p.second) / f.s});
+  return out;
+}
+
+void expectSameCorners(const std::vector<wg::P>& drawn, const std::vector<wg::P>& file, double tol, const std::string& what) {
+  ASSERT_EQ(drawn.size(), file.size()) << what;
+  for (std::size_t i = 0; i < file.size(); ++i) {
+    EXPECT_NEAR(drawn[i].x, file[i].x, tol) << what << " vertex " << i;
+    EXPECT_NEAR(drawn[i].y, file[i].y, tol) << what << " vertex " << i;
+  }
+}
+
+/// The numbers in a text, in order ("(0.12, -0.52) (0.3, -0.4)" -> 0.12, -0.52, 0.3, -0.4).
+std::vector<double> numbersIn(const std::string& s) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < s.size();) {
+    if (std::isdigit(static_cast<unsigned char>(s[i])) || ((s[i] == '-' || s[i] == '.') && i + 1 < s.size() &&
+                                                            std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
+      std::size_t used = 0;
+      out.push_back(std::stod(s.substr(i), &used));
+      i += used;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+/// The table cells (<td>...</td>) of the index.html row of one obstacle.
+std::vector<std::string> htmlRow(const std::string& html, const std::string& label) {
+  std::vector<std::string> cells;
+  const std::size_t b = html.find("<tr class=\"obstacle\" data-obstacle=\"" + label + "\">");
+  if (b == std::string::npos) return cells;
+  const std::size_t e = html.find("</tr>", b);
+  for (std::size_t p = html.find("<td", b); p < e; p = html.find("<td", p + 1)) {
+    const std::size_t open = html.find('>', p) + 1;
+    cells.push_back(html.substr(open, html.find("</td>", open) - open));
+  }
+  return cells;
+}
+
+class WorkcellFigures : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WorkcellFigures, ShapesAndFenceAreDrawnAtTheirCoordinatesAndListed) {
+  const std::string path = std::string(SCARA_PLANNER_SCENARIO_DIR) + "/workcell/" + GetParam();
+  const wg::Cell cell = wg::load(path);
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(readScenarioFile(path, &s, &error)) << error;
+  const RunReport r = runScenario(s, RunOptions{});
+  const plot::PlotData d = plot::plotDataFrom(r);
+  const plot::WorkspaceFrame f = plot::WorkspaceFrame::fit(d);
+  const double tol = 0.006 / f.s;  // points are printed to 0.01 px
+  const bool has_fence = !cell.obstacles.empty() && cell.obstacles.back().kind == "keep_in";
+  const std::size_t n_obstacles = cell.obstacles.size() - (has_fence ? 1 : 0);
+
+  for (const char* figure : {"workspace", "motion"}) {
+    SCOPED_TRACE(figure);
+    const XmlNode root = parseOrFail(std::string(figure) == "workspace" ? plot::workspaceSvg(d) : plot::motionSvg(d), figure);
+    std::vector<const XmlNode*> groups;
+    for (const XmlNode* g : root.all("g"))
+      if (g->attr("class") && *g->attr("class") == "obstacle") groups.push_back(g);
+    ASSERT_EQ(groups.size(), n_obstacles);
+    for (std::size_t k = 0; k < n_obstacles; ++k) {
+      const wg::Obstacle& o = cell.obstacles[k];
+      const std::string label = "K" + std::to_string(k + 1);
+      EXPECT_EQ(*groups[k]->attr("data-obstacle"), label);
+      EXPECT_EQ(*groups[k]->attr("data-kind"), o.kind) << label;
+      if (o.kind == "circle") {
+        const auto circles = groups[k]->all("circle");
+        const XmlNode* shape = nullptr;
+        for (const XmlNode* c : circles)
+          if (c->attr("class") && *c->attr("class") == "obstacle-shape") shape = c;
+        ASSERT_NE(shape, nullptr) << label;
+        EXPECT_NEAR((number(*shape, "cx") - f.cx) / f.s, o.centre.x, tol) << label;
+        EXPECT_NEAR((f.cy - number(*shape, "cy")) / f.s, o.centre.y, tol) << label;
+        EXPECT_NEAR(number(*shape, "r") / f.s, o.radius, tol) << label;
+      } else {
+        const auto polys = groups[k]->all("polygon");
+        const XmlNode* shape = nullptr;
+        for (const XmlNode* p : polys)
+          if (p->attr("class") && *p->attr("class") == "obstacle-shape") shape = p;
+        ASSERT_NE(shape, nullptr) << label << " is not drawn as a polygon";
+        EXPECT_NE(*shape->attr("fill"), "none") << label << " is not filled";
+        expectSameCorners(svgPoints(*shape->attr("points"), f), o.corners, tol, label);
+      }
+    }
+    const XmlNode* fence = root.findBy("id", "keep-in");
+    ASSERT_EQ(fence != nullptr, has_fence);
+    if (has_fence) {
+      const XmlNode* outline = nullptr;
+      for (const XmlNode* p : fence->all("polygon"))
+        if (*p->attr("class") == "fence-outline") outline = p;
+      ASSERT_NE(outline, nullptr);
+      EXPECT_EQ(*outline->attr("fill"), "none");
+      ASSERT_NE(outline->attr("stroke-dasharray"), nullptr) << "the fence outline is not dashed";
+      expectSameCorners(svgPoints(*outline->attr("points"), f), cell.obstacles.back().corners, tol, "fence");
+    }
+  }
+
+  // index.html lists every obstacle and the fence with its kind and its vertices.
+  const std::string html = plot::indexHtml(d);
+  for (std::size_t k = 0; k < cell.obstacles.size(); ++k) {
+    const wg::Obstacle& o = cell.obstacles[k];
+    const std::string label = o.kind == "keep_in" ? "fence" : "K" + std::to_string(k + 1);
+    const std::vector<std::string> row = htmlRow(html, label);
+    ASSERT_GE(row.size(), 3u) << label << " missing from index.html";
+    const char* kind_text = o.kind == "keep_in" ? "keep-in fence" : o.kind.c_str();
+    EXPECT_EQ(row[1].rfind(kind_text, 0), 0u) << label << ": " << row[1];
+    const std::vector<double> v = numbersIn(row[2]);
+    if (o.kind == "circle") {
+      ASSERT_EQ(v.size(), 3u) << row[2];
+      EXPECT_NEAR(v[0], o.centre.x, 1e-4);
+      EXPECT_NEAR(v[1], o.centre.y, 1e-4);
+      EXPECT_NEAR(v[2], o.radius, 1e-4);
+    } else {
+      ASSERT_EQ(v.size(), 2 * o.corners.size()) << row[2];
+      for (std::size_t i = 0; i < o.corners.size(); ++i) {
+        EXPECT_NEAR(v[2 * i], o.corners[i].x, 6e-5) << label << " vertex " << i;
+        EXPECT_NEAR(v[2 * i + 1], o.corners[i].y, 6e-5) << label << " vertex " << i;
+      }
+    }
+  }
+
+  // cspace.svg: the legend names every obstacle and the fence by kind; every cell whose centre
+  // collides with an obstacle (found here) is in that obstacle's attribution.
+  const XmlNode croot = parseOrFail(plot::cspaceSvg(d), "cspace.svg");
+  std::map<std::string, std::string> legend;
+  for (const XmlNode* t : croot.all("text"))
+    if (t->attr("class") && *t->attr("class") == "legend-obstacle") legend[*t->attr("data-obstacle")] = t->text;
+  ASSERT_EQ(legend.size(), std::min<std::size_t>(cell.obstacles.size(), 12));
+  ASSERT_LE(cell.obstacles.size(), 12u) << "the legend lists the first 12 only";
+  for (std::size_t k = 0; k < cell.obstacles.size(); ++k) {
+    const wg::Obstacle& o = cell.obstacles[k];
+    const std::string label = o.kind == "keep_in" ? "fence" : "K" + std::to_string(k + 1);
+    ASSERT_TRUE(legend.count(label)) << label;
+    EXPECT_NE(legend[label].find(o.kind == "keep_in" ? "fence" : o.kind), std::string::npos) << legend[label];
+  }
+  if (d.grid.cellCount() > 40000) return;  // the centre check below is for coarse grids
+  std::map<std::string, std::set<std::pair<int, int>>> attributed;
+  const XmlNode* attribution = croot.findBy("id", "attribution");
+  ASSERT_NE(attribution, nullptr);
+  for (const XmlNode* p : attribution->all("path")) {
+    std::vector<std::pair<int, int>> pc;
+    addRunPathCells(*p->attr("d"), &pc);
+    attributed[*p->attr("data-obstacle")].insert(pc.begin(), pc.end());
+  }
+  for (std::size_t k = 0; k < cell.obstacles.size(); ++k) {
+    const std::string label = cell.obstacles[k].kind == "keep_in" ? "fence" : "K" + std::to_string(k + 1);
+    std::size_t colliding = 0, missing = 0;
+    for (int col = 0; col < d.grid.cols(); ++col)
+      for (int row = 0; row < d.grid.rows(); ++row) {
+        const double m = wg::obstacleMargin(cell, k, radToDeg(d.grid.centre(0, col)), radToDeg(d.grid.centre(1, row)));
+        if (m >= -1e-7) continue;
+        ++colliding;
+        missing += !attributed[label].count({col, row});
+      }
+    EXPECT_EQ(missing, 0u) << label << ": " << missing << " of " << colliding << " colliding cell centres not attributed";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Workcells, WorkcellFigures,
+                         ::testing::Values("pick_place_cell.yaml", "001_keep_in.yaml", "006_keep_in.yaml",
+                                           "011_keep_in.yaml", "005_mixed.yaml"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           const std::string n = i.param;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(WorkcellFigures, TheFenceIsAttributedWhereItBlocks) {
+  // 006_keep_in: the fence is the closest obstacle of the planned motion and blocks forearm
+  // cells; those carry the fence's label in the C-space figure.
+  const std::string path = std::string(SCARA_PLANNER_SCENARIO_DIR) + "/workcell/006_keep_in.yaml";
+  const wg::Cell cell = wg::load(path);
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(readScenarioFile(path, &s, &error)) << error;
+  const plot::PlotData d = plot::plotDataFrom(runScenario(s, RunOptions{}));
+  std::size_t colliding = 0;
+  for (int col = 0; col < d.grid.cols(); ++col)
+    for (int row = 0; row < d.grid.rows(); ++row)
+      colliding += wg::obstacleMargin(cell, cell.obstacles.size() - 1, radToDeg(d.grid.centre(0, col)),
+                                      radToDeg(d.grid.centre(1, row))) < 0.0;
+  ASSERT_GT(colliding, 0u) << "the fence of 006_keep_in blocks no cell centre";
+  const XmlNode root = parseOrFail(plot::cspaceSvg(d), "cspace.svg");
+  std::size_t fence_cells = 0;
+  for (const XmlNode* p : root.findBy("id", "attribution")->all("path"))
+    if (*p->attr("data-obstacle") == "fence") fence_cells += static_cast<std::size_t>(number(*p, "data-cells"));
+  EXPECT_GE(fence_cells, colliding);
+  EXPECT_EQ(d.attribution.back().upper_arm_cells + d.attribution.back().forearm_cells, fence_cells);
+}
 
 // ---------------------------------------------------------------------------------------------
 
