@@ -183,23 +183,26 @@ double configurationMargin(const Robot& robot, const ArmPose& pose, const BasicS
 
 namespace detail {
 
-/// q1 where the upper arm, inflated by delta, collides with the polygon: open arcs found from
-/// every direction at which its distance to the region can reach delta (the elbow on the
-/// inflated boundary, tangents to the vertex discs, rays through vertices and offset-edge
-/// ends); between consecutive such directions the answer is constant and one exact test at
-/// the middle decides it. Declared in detail/shape_column.hpp.
+/// Does the straight motion's q1 range [q1_lo, q1_hi] meet the q1 where the upper arm collides
+/// with the polygon, or where the elbow comes within the forearm's inflation of it (both exact,
+/// closed-form arcs)? Defined in detail/shape_column.hpp.
 template <std::size_t V>
-bool upperArmMotionHits(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi);
+bool linkArcsMeet(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi);
 
 }  // namespace detail
 
 /// Certified check of the straight joint motion a -> b against one polygon or fence: true
-/// only when proven collision-free along the whole motion. The upper arm is decided exactly
-/// (its colliding q1 set in closed form); the forearm by interval subdivision with the
-/// first-order bound (no forearm point moves faster than L1 |dq1| + L2 |dq1 + dq2| per unit of
-/// the motion parameter), so a span whose margin exceeds that speed times its half-width is
-/// free. A motion that comes within `tol` metres, or needs more than max_evaluations, is
-/// reported as not free (conservative).
+/// only when proven collision-free along the whole motion. The upper arm, and the elbow coming
+/// within the forearm's inflation of the region, are decided exactly (closed-form q1 sets).
+/// With the elbow clear, the forearm can only come near the region through an edge, so the
+/// rest is interval subdivision on the distance from the forearm to the edges, in the
+/// forearm's own frame: there each vertex moves along a curve p(t) with |p''| <= M (as for a
+/// circle's centre, see motionFree), so over a span |t - tm| <= h an edge stays within
+/// M h^2 / 2 of the hull of its ends' straight sweeps p(tm) +- h p'(tm), whose distance from the
+/// forearm is exact; a span is free when that distance minus M h^2 / 2 (or the first-order
+/// bound, the margin minus L1 |dq1| + L2 |dq1 + dq2| times h) reaches the inflation. A
+/// motion that comes within `tol` metres, or needs more than max_evaluations, is reported as
+/// not free (conservative).
 template <std::size_t V>
 bool polygonMotionFree(const Robot& robot, const BasicShape<V>& s, double clearance, const JointVector& a,
                        const JointVector& b, double tol = 1e-10, int max_evaluations = 200000) {
@@ -209,25 +212,65 @@ bool polygonMotionFree(const Robot& robot, const BasicShape<V>& s, double cleara
       return true;
   }
   const double q1_lo = std::min(a.x(), b.x()), q1_hi = std::max(a.x(), b.x());
-  if (detail::upperArmMotionHits(robot, s, clearance, q1_lo, q1_hi)) return false;
+  if (detail::linkArcsMeet(robot, s, clearance, q1_lo, q1_hi)) return false;
   const double l1 = robot.link_length[0], l2 = robot.link_length[1];
   const double delta = robot.link_radius[1] + clearance;
   const JointVector dq = b - a;
-  const double speed = l1 * std::fabs(dq.x()) + l2 * std::fabs(dq.x() + dq.y());
+  const double w = dq.x() + dq.y();
+  const double e1 = l1 * std::fabs(dq.x());
+  const double speed = e1 + l2 * std::fabs(w);
+  const std::size_t n = s.vertex_count;
+  const Point2* v = s.vertices.data();
+  double far = 0.0;  // |p| <= |v| + L1 for every vertex
+  for (std::size_t i = 0; i < n; ++i) far = std::max(far, v[i].norm());
+  const double m2 = w * w * (far + l1) + 2.0 * std::fabs(w) * e1 + e1 * std::fabs(dq.x());
+  const Point2 f0(0.0, 0.0), f1(l2, 0.0);
+  auto cross = [](const Point2& x, const Point2& y) { return x.x() * y.y() - x.y() * y.x(); };
+  auto inTriangle = [&](const Point2& p, const Point2& x, const Point2& y, const Point2& z) {
+    const double d1 = cross(y - x, p - x), d2 = cross(z - y, p - y), d3 = cross(x - z, p - z);
+    return (d1 >= 0.0 && d2 >= 0.0 && d3 >= 0.0) || (d1 <= 0.0 && d2 <= 0.0 && d3 <= 0.0);
+  };
   struct Span { double t0, t1; };
   Span stack[64];
   int top = 0;
   stack[top++] = Span{0.0, 1.0};
   int evaluations = 0;
+  // Vertex positions and velocities in the forearm's frame at one instant.
+  Point2 pos[V > 0 ? V : 1], vel[V > 0 ? V : 1];
   while (top > 0) {
     const Span sp = stack[--top];
     const double tm = 0.5 * (sp.t0 + sp.t1), h = 0.5 * (sp.t1 - sp.t0);
     if (++evaluations > max_evaluations) return false;
-    const ArmPose pose = forwardKinematics(robot, a + tm * dq);
-    const double m = linkMargin(s, pose, 1, delta);
+    const double q1 = a.x() + tm * dq.x(), fa = q1 + a.y() + tm * dq.y();
+    const double c1 = std::cos(q1), s1 = std::sin(q1), cf = std::cos(fa), sf = std::sin(fa);
+    const Point2 elbow = l1 * Point2(c1, s1);
+    const Point2 e_dot = (l1 * dq.x()) * Point2(-s1, c1);
+    const Point2 r_e(cf * e_dot.x() + sf * e_dot.y(), -sf * e_dot.x() + cf * e_dot.y());
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 rel = v[i] - elbow;
+      pos[i] = Point2(cf * rel.x() + sf * rel.y(), -sf * rel.x() + cf * rel.y());
+      vel[i] = -w * Point2(-pos[i].y(), pos[i].x()) - r_e;
+    }
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) m = std::min(m, detail::segmentSegmentDistance(f0, f1, pos[i], pos[(i + 1) % n]));
+    m -= delta;
     if (m < 0.0) return false;  // a witness
     if (m - speed * h >= 0.0) continue;
-    if (speed * h < tol || m < tol || top + 2 > 64) return false;
+    // The second-order bound, for the spans the first-order one cannot settle.
+    double second = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n && second - delta - 0.5 * m2 * h * h >= 0.0; ++i) {
+      const std::size_t j = (i + 1) % n;
+      // The hull of the four swept ends: the forearm's distance to it (0 when it meets it).
+      const Point2 q[4] = {pos[i] - h * vel[i], pos[i] + h * vel[i], pos[j] + h * vel[j], pos[j] - h * vel[j]};
+      double d = std::numeric_limits<double>::infinity();
+      for (int x = 0; x < 4 && d > 0.0; ++x)
+        for (int y = x + 1; y < 4; ++y) d = std::min(d, detail::segmentSegmentDistance(f0, f1, q[x], q[y]));
+      for (int x = 0; x < 4 && d > 0.0; ++x)
+        if (inTriangle(f0, q[x], q[(x + 1) % 4], q[(x + 2) % 4])) d = 0.0;
+      second = std::min(second, d);
+    }
+    if (second - delta - 0.5 * m2 * h * h >= 0.0) continue;
+    if ((speed * h < tol && 0.5 * m2 * h * h < tol) || m < tol || top + 2 > 64) return false;
     stack[top++] = Span{tm, sp.t1};
     stack[top++] = Span{sp.t0, tm};
   }
@@ -248,4 +291,4 @@ bool motionFree(const Robot& robot, const BasicShape<V>& s, double clearance, co
 
 }  // namespace scara_planner
 
-#include "scara_planner/detail/shape_column.hpp"  // detail::upperArmMotionHits
+#include "scara_planner/detail/shape_column.hpp"  // detail::linkArcsMeet

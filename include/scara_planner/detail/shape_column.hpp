@@ -297,10 +297,11 @@ struct PolygonGeometry {
 };
 
 /// Builds the geometry of polygon s for robot, clearance and rounding tolerance; with
-/// forearm_columns false only what motion checks need (the upper arm's set).
+/// forearm_columns false only the upper arm's set; candidates false all but the stationary
+/// configurations (what motion checks need).
 template <std::size_t V>
 void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clearance, double tolerance,
-                         PolygonGeometry<V>* g, bool forearm_columns = true) {
+                         PolygonGeometry<V>* g, bool forearm_columns = true, bool candidates = true) {
   g->v = s.vertices.data();
   g->n = static_cast<int>(s.vertex_count);
   g->keep_in = s.keepIn();
@@ -365,6 +366,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
     }
     arcsFromEvents(&ev, [&](double q1) { return g->elbowHits(q1); }, &g->elbow);
   }
+  if (!candidates) return;
   // Stationary configurations of the forearm's colliding set under a rotation about the base.
   g->n_candidates = 0;
   auto add = [&](double q1, double q2) {
@@ -551,11 +553,11 @@ class PolygonRasterizer {
 };
 
 template <std::size_t V>
-bool upperArmMotionHits(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi) {
+bool linkArcsMeet(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi) {
   PolygonGeometry<V> g;
-  makePolygonGeometry(robot, s, clearance, 0.0, &g, false);
-  if (q1_hi - q1_lo >= kTwoPi) return g.upper.all || g.upper.n > 0;
-  return g.upper.meets(q1_lo, q1_hi);
+  makePolygonGeometry(robot, s, clearance, 0.0, &g, true, false);
+  if (q1_hi - q1_lo >= kTwoPi) return g.upper.all || g.upper.n > 0 || g.elbow.all || g.elbow.n > 0;
+  return g.upper.meets(q1_lo, q1_hi) || g.elbow.meets(q1_lo, q1_hi);
 }
 
 }  // namespace detail
