@@ -69,21 +69,7 @@ inline PathPiece subPiece(const PathPiece& p, double lo, double hi) {
 /// over the interval; 0 when that is negative (x above the curvature's speed limit).
 inline double brakingDeceleration(const PathPiece& p, double lo, double hi, const JointLimits& limits, double x) {
   double t_max[2], n_max[2];
-  if (p.kind == PieceKind::kLine) {
-    const JointVector u = p.tangent(0.0);
-    t_max[0] = std::fabs(u.x());
-    t_max[1] = std::fabs(u.y());
-    n_max[0] = n_max[1] = 0.0;
-  } else {
-    const double sg = p.sweep < 0.0 ? -1.0 : 1.0;
-    const double th_a = p.angle0 + sg * lo / p.radius, th_b = p.angle0 + sg * hi / p.radius;
-    double ms, mc;
-    maxAbsSinCos(std::min(th_a, th_b), std::max(th_a, th_b), &ms, &mc);
-    t_max[0] = ms;
-    t_max[1] = mc;
-    n_max[0] = mc / p.radius;
-    n_max[1] = ms / p.radius;
-  }
+  derivativeBounds(p, lo, hi, t_max, n_max);
   double d = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 2; ++i) {
     const double a = limits.max_acceleration[static_cast<std::size_t>(i)];

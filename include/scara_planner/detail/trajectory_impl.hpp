@@ -18,6 +18,26 @@ inline void maxAbsSinCos(double lo, double hi, double* max_sin, double* max_cos)
   *max_cos = contains(0.0) ? 1.0 : std::max(std::fabs(std::cos(lo)), std::fabs(std::cos(hi)));
 }
 
+/// Bounds of |q'_i(sigma)| (t_max) and |q''_i(sigma)| (n_max) over sigma in [lo, hi] of a piece.
+inline void derivativeBounds(const PathPiece& p, double lo, double hi, double t_max[2], double n_max[2]) {
+  if (p.kind == PieceKind::kLine) {
+    const JointVector u = p.tangent(0.0);
+    t_max[0] = std::fabs(u.x());
+    t_max[1] = std::fabs(u.y());
+    n_max[0] = n_max[1] = 0.0;
+    return;
+  }
+  const double sg = p.sweep < 0.0 ? -1.0 : 1.0;
+  const double th_a = p.angle0 + sg * lo / p.radius, th_b = p.angle0 + sg * hi / p.radius;
+  double ms, mc;
+  maxAbsSinCos(std::min(th_a, th_b), std::max(th_a, th_b), &ms, &mc);
+  // q' = sg (-sin, cos); q'' = -(cos, sin) / r.
+  t_max[0] = ms;
+  t_max[1] = mc;
+  n_max[0] = mc / p.radius;
+  n_max[1] = ms / p.radius;
+}
+
 /// Certified check of a circular arc in joint space as chords: every arc point lies within
 /// the sagitta of its chord, and a joint displacement d moves no link point more than
 /// linkSpeedBound * |d|, so chords free with clearance + bound * sagitta prove the arc free.
@@ -283,22 +303,7 @@ Status timeParameterize(const BlendedPath<MaxPieces>& path, const JointLimits& l
       s.s_a = p.s0 + sa;
       s.s_b = p.s0 + sb;
       double t_max[2], n_max[2];
-      if (p.kind == PieceKind::kLine) {
-        const JointVector u = p.tangent(0.0);
-        t_max[0] = std::fabs(u.x());
-        t_max[1] = std::fabs(u.y());
-        n_max[0] = n_max[1] = 0.0;
-      } else {
-        const double sg = p.sweep < 0.0 ? -1.0 : 1.0;
-        const double th_a = p.angle0 + sg * sa / p.radius, th_b = p.angle0 + sg * sb / p.radius;
-        double ms, mc;
-        detail::maxAbsSinCos(std::min(th_a, th_b), std::max(th_a, th_b), &ms, &mc);
-        // q' = sg (-sin, cos); q'' = -(cos, sin) / r.
-        t_max[0] = ms;
-        t_max[1] = mc;
-        n_max[0] = mc / p.radius;
-        n_max[1] = ms / p.radius;
-      }
+      detail::derivativeBounds(p, sa, sb, t_max, n_max);
       s.cap = inf;
       for (int q = 0; q < 2; ++q) {
         const double v = limits.max_velocity[q], a = limits.max_acceleration[q];
