@@ -114,9 +114,8 @@ template <typename Checker, typename Curve>
 ClearanceResult minimumClearance(const Checker& checker, const Curve& curve,
                                  const ClearanceOptions& options = ClearanceOptions{}) {
   ClearanceResult out;
-  bool any = false;
-  checker.forEachObstacle([&](const auto&) { any = true; });
-  if (!any) return out;
+  // No obstacle at all: the clearance is +inf everywhere.
+  if (!std::isfinite(configurationClearance(checker, curve.position(0.0)).value)) return out;
   const double k = linkSpeedBound(checker.robot());
   const double length = curve.length();
   auto eval = [&](double s) {

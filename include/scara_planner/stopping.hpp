@@ -104,9 +104,9 @@ Status stopAlongPath(const Trajectory<MaxPieces, MaxKnots>& trajectory, double t
   const auto& knots = trajectory.knots();
   const BlendedPath<MaxPieces>& path = trajectory.path();
   const JointLimits& limits = trajectory.limits();
-  out->setLimits(limits);
-  auto& out_knots = out->mutableKnots();
-  auto& out_path = out->mutablePath();
+  detail::TrajectoryAccess::setLimits(out, limits);
+  auto& out_knots = detail::TrajectoryAccess::knots(out);
+  auto& out_path = detail::TrajectoryAccess::path(out);
   out_knots.clear();
   const TrajectoryState now = trajectory.evaluate(t);
 
@@ -238,9 +238,9 @@ Status joinAtRest(const Trajectory<MaxPieces, MaxKnots>& first, const Trajectory
     *out = second;
     return Status::kOk;
   }
-  out->setLimits(first.limits());
-  auto& path = out->mutablePath();
-  auto& knots = out->mutableKnots();
+  detail::TrajectoryAccess::setLimits(out, first.limits());
+  auto& path = detail::TrajectoryAccess::path(out);
+  auto& knots = detail::TrajectoryAccess::knots(out);
   path.clear(first.path().start(), second.path().goal());
   knots.clear();
   for (std::size_t i = 0; i < first.path().size(); ++i)

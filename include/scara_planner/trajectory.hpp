@@ -273,6 +273,10 @@ struct TrajectoryState {
   JointVector qdd{0.0, 0.0};  ///< joint accelerations, rad/s^2
 };
 
+namespace detail {
+struct TrajectoryAccess;
+}  // namespace detail
+
 template <std::size_t MaxPieces = 0, std::size_t MaxKnots = 0>
 /// A rest-to-rest trajectory: a BlendedPath and a time law s(t) along it, piecewise constant
 /// in d2s/dt2 between knots, within per-joint velocity and acceleration limits at every
@@ -312,6 +316,8 @@ class Trajectory {
   // satisfy the limits it was timed under.
   template <std::size_t P, std::size_t K>
   friend Status timeParameterize(const BlendedPath<P>&, const JointLimits&, const TimingOptions&, Trajectory<P, K>*);
+  // The core's other time laws (stopping.hpp: stops along the path) fill one through it.
+  friend struct detail::TrajectoryAccess;
 
   /// The state at t in [0, duration()) on the step starting at knots_[k] (k the last knot
   /// with knots_[k].t <= t); the end state for t >= duration().
@@ -322,6 +328,20 @@ class Trajectory {
   Buffer<detail::TimingStep, MaxKnots> steps_;  ///< scratch of timeParameterize
   JointLimits limits_{};
 };
+
+namespace detail {
+/// Write access to a trajectory's path, knots and limits for the core's own producers of time
+/// laws besides timeParameterize (stopAlongPath, joinAtRest), which keep the knots within
+/// the limits; not for users.
+struct TrajectoryAccess {
+  template <std::size_t P, std::size_t K>
+  static typename Trajectory<P, K>::Path& path(Trajectory<P, K>* t) { return t->path_; }
+  template <std::size_t P, std::size_t K>
+  static typename Trajectory<P, K>::Knots& knots(Trajectory<P, K>* t) { return t->knots_; }
+  template <std::size_t P, std::size_t K>
+  static void setLimits(Trajectory<P, K>* t, const JointLimits& limits) { t->limits_ = limits; }
+};
+}  // namespace detail
 
 /// Times `path` rest to rest under `limits`. The result copies the path. Statuses: kOk;
 /// kInvalidArgument (bad limits or options); kCapacityExceeded (knots or pieces do not fit);
