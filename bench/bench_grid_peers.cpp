@@ -53,7 +53,7 @@ SharedGrid makeSharedGrid(const Problem& pr, bool want_bytes) {
   if (want_bytes) {
     const std::size_t n = sg.grid.cellCount();
     sg.blocked_bytes.resize(n);
-    for (std::size_t i = 0; i < n; ++i) sg.blocked_bytes[i] = sg.planner->obstacles().blocked(static_cast<CellIndex>(i));
+    for (std::size_t i = 0; i < n; ++i) sg.blocked_bytes[i] = sg.planner->cspace().blocked(static_cast<CellIndex>(i));
   }
   return sg;
 }
@@ -243,10 +243,10 @@ Json runScaraChild(const Problem& pr, bool quick) {
     Status c = lazy.plan(s.start, *s.goal, &lres);
     const auto t1 = Clock::now();
     if (a != Status::kOk || b != Status::kOk || c != Status::kOk) die(pr, std::string("planning failed: ") + toKey(c));
-    lazy_columns = lazy.obstacleMapAsIs().columnsRasterized();
+    lazy_columns = lazy.obstacleMap().columnsRasterized();
     return msBetween(t0, t1);
   });
-  const std::size_t eager_columns = planner.obstacleMapAsIs().columnsRasterized();
+  const std::size_t eager_columns = planner.obstacleMap().columnsRasterized();
 
   const Stats search = statsOf(se);
   Json r = makeRow(pr, "scara", "cspace");
@@ -337,7 +337,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
   // Incremental update: move one circle by 1 cm and back; each move re-rasterises only the
   // columns of the old and the new footprint.
   {
-    auto& map = planner.obstacles();
+    auto& map = planner.obstacleMap();
     if (planner.setObstacles(s.obstacles.data(), s.obstacles.size()) != Status::kOk) die(pr, "obstacles");
     const CircleObstacle c0 = s.obstacles.front().circle;
     CircleObstacle c1 = c0;
@@ -382,7 +382,7 @@ Json runScaraChild(const Problem& pr, bool quick) {
       Status b = planner.setObstacles(s.obstacles.data(), s.obstacles.size());
       Status c = planner.plan(s.start, *s.goal, &res);
       const auto t1 = Clock::now();
-      const MapCollisionChecker<ObstacleMap<>> checker(planner.obstacleMapAsIs());  // circles only
+      const MapCollisionChecker<ObstacleMap<>> checker(planner.obstacleMap());  // circles only
       Status d = shortenPath(checker, res.waypoints, ShortcutOptions{}, &shortened, &sh_stats);
       const auto t2 = Clock::now();
       Status e = d == Status::kOk ? blendPath(checker, shortened, BlendOptions{}, &blended, &bl_stats) : d;
@@ -586,7 +586,7 @@ Json runFloodChild(const Problem& pr, bool quick) {
   SharedGrid sg = makeSharedGrid(pr, false);
   const GridGeometry& grid = sg.grid;
   const std::size_t n = grid.cellCount();
-  const auto& map = sg.planner->obstacles();
+  const auto& map = sg.planner->cspace();
   const std::uint64_t* bits = map.bits();
   std::vector<std::uint32_t> queue(n);
   std::vector<std::uint64_t> seen((n + 63) / 64);
@@ -636,7 +636,7 @@ Json runDijkstraChild(const Problem& pr, bool quick) {
   SharedGrid sg = makeSharedGrid(pr, false);
   const GridGeometry& grid = sg.grid;
   const std::size_t n = grid.cellCount();
-  const auto& map = sg.planner->obstacles();
+  const auto& map = sg.planner->cspace();
   double cost[8];
   moveCostArray(sg.costs, cost);
   const int cols = grid.cols(), rows_n = grid.rows();

@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     smoothed = sp::SmoothedPath();
-    sp::smoothPath(planner.obstacleMapAsIs(), path.waypoints, limits, &smoothed);
+    sp::smoothPath(planner.obstacleMap(), path.waypoints, limits, &smoothed);
     const auto t3 = Clock::now();
     sp::Buffer<sp::TrajectoryState, 0> states;
     const sp::Status c = smoothed.status == sp::Status::kOk ? sp::sampleTrajectory(smoothed.trajectory, 0.004, &states)
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     }
     samples = states.size();
     // What the node runs on a published trajectory when obstacles change (planner_ros.cpp).
-    const auto checker = sp::makeCollisionChecker(planner.obstacleMapAsIs());
+    const auto checker = sp::makeCollisionChecker(planner.obstacleMap());
     const sp::BlendedPath<>& bp = smoothed.trajectory.path();
     bool all_free = true;
     const auto t5 = Clock::now();
@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
   }
   double clearance_ms = -1.0, lowest = 1e300;
   if (with_clearance) {
-    const auto checker = sp::makeCollisionChecker(planner.obstacleMapAsIs());
+    const auto checker = sp::makeCollisionChecker(planner.obstacleMap());
     const sp::BlendedPath<>& bp = smoothed.trajectory.path();
     const auto t0 = Clock::now();
     for (std::size_t k = 0; k < bp.size(); ++k)

@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   // columns it left pending, row-major blocks its search filled (each repetition reconfigures,
   // so every one starts from none).
   std::printf("columns rasterised %zu (%zu of %d left pending), row-major 64 x 64 blocks filled %zu of %zu\n",
-              planner.obstacleMapAsIs().columnsRasterized(), planner.obstacleMapAsIs().pendingColumns(),
+              planner.obstacleMap().columnsRasterized(), planner.obstacleMap().pendingColumns(),
               planner.grid().cols(), planner.workspace().rowBlocksFilled(),
               static_cast<std::size_t>((planner.grid().cols() + 63) / 64) * ((planner.grid().rows() + 63) / 64));
   std::printf("%-14s %10s %10s\n", "phase", "min ms", "median ms");

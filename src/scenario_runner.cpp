@@ -145,7 +145,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
     goals.push_back(*scenario.goal);
   } else {
     const CartesianGoalChoice choice =
-        chooseCartesianGoals(scenario.robot, planner.obstacleMapAsIs(), *scenario.goal_xy, scenario.elbow, "goal_xy");
+        chooseCartesianGoals(scenario.robot, planner.obstacleMap(), *scenario.goal_xy, scenario.elbow, "goal_xy");
     r.goal_candidates = choice.candidates;
     if (choice.status != Status::kOk) {
       r.status = choice.status;
@@ -174,7 +174,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
     }
     if (o.status == Status::kOk) {
       o.times.path_us = microseconds(clock.search_end, clock.path_end);
-      smooth(planner.obstacleMapAsIs(), r.limits, &o);  // shape checks only: nothing to rasterise
+      smooth(planner.obstacleMap(), r.limits, &o);  // shape checks only: nothing to rasterise
     }
     r.times.search_us += o.times.search_us;
     if (!goal_of.empty()) {
@@ -204,11 +204,11 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
 
   // Reporting work, outside the timed phases.
   const GridGeometry& grid = planner.grid();
-  r.blocked_cells = planner.obstacles().blockedCount();
+  r.blocked_cells = planner.cspace().blockedCount();
   r.blocked_cell_ids.reserve(r.blocked_cells);
   for (int row = 0; row < grid.rows(); ++row)
     for (int col = 0; col < grid.cols(); ++col)
-      if (planner.obstacles().blocked(Cell{col, row})) r.blocked_cell_ids.push_back(grid.id(Cell{col, row}));
+      if (planner.cspace().blocked(Cell{col, row})) r.blocked_cell_ids.push_back(grid.id(Cell{col, row}));
   if (r.status == Status::kOk) {
     r.smoothed_path = o.smoothed;
     r.shortcut_stats = o.shortcut_stats;
@@ -228,10 +228,10 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
       r.samples.clear();
       return r;
     }
-    const MapCollisionChecker<Planner<>::Map> checker(planner.obstacles());
+    const MapCollisionChecker<Planner<>::Map> checker(planner.cspace());
     // Bound the reporting work on maps with very many obstacles (the bound stays proven).
     ClearanceOptions co;
-    const std::size_t n = planner.obstacles().obstacleCount();
+    const std::size_t n = planner.cspace().obstacleCount();
     co.max_evaluations = std::max<std::size_t>(1000, std::min<std::size_t>(co.max_evaluations, 40000000 / (n + 1)));
     r.clearance = minimumClearance(checker, r.trajectory.path(), co);
     r.clearance_time_s = r.trajectory.timeAt(r.clearance.min.s);

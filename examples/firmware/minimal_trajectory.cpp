@@ -22,7 +22,7 @@ int main() {
   if (g_planner.plan(sp::JointVector(sp::degToRad(-117.0), sp::degToRad(-117.0)),
                      sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &g_path) != sp::Status::kOk)
     return 1;
-  const auto checker = sp::makeCollisionChecker(g_planner.obstacles());
+  const auto checker = sp::makeCollisionChecker(g_planner.cspace());
   if (sp::shortenPath(checker, g_path.waypoints, sp::ShortcutOptions{}, &g_shortened) != sp::Status::kOk) return 1;
   if (sp::blendPath(checker, g_shortened, sp::BlendOptions{}, &g_blended) != sp::Status::kOk) return 1;
   if (sp::timeParameterize(g_blended, sp::JointLimits{}, sp::TimingOptions{}, &g_trajectory) != sp::Status::kOk)

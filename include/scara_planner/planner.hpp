@@ -78,7 +78,7 @@ inline double detourCost(const MoveCosts& costs, const Cell& s, const Cell& g, i
 }  // namespace detail
 
 /// The facade that wires the layers: configure() once, then setObstacles() (or add / move /
-/// remove through obstacles()), then plan() from a start to a goal configuration. Owns the
+/// remove through obstacleMap()), then plan() from a start to a goal configuration. Owns the
 /// ObstacleMap and the SearchWorkspace; with MaxCells and MaxObstacles > 0 every buffer is
 /// static and planning never allocates. MaxOpen: the open-list bound of a fixed-size search
 /// (see SearchWorkspace); MaxVertices: the polygon capacity of each obstacle (0 = circles
@@ -154,26 +154,20 @@ class Planner {
   SearchAlgorithm searchAlgorithm() const { return use_jump_point_ ? SearchAlgorithm::kJumpPoint : SearchAlgorithm::kAStar; }
   /// The search state of the last plan() (costs, parents, jump point copies), read-only.
   const Workspace& workspace() const { return workspace_; }
-  /// The obstacle map, every column rasterised first (with deferral, that is where the work
-  /// plan() did not need is done): its cells are exact whichever way it is read. Changes made
-  /// through it (add, move, remove) are deferred again until the next plan() or obstacles().
-  /// The const form rasterises too, so it is not safe to call from two threads at once.
-  Map& obstacles() {
+  /// The exact C-space, to read cells (blocked(), bits(), blockedCount()): every column that
+  /// deferral left pending is rasterised first, so the cells are exact. Not safe to call from
+  /// two threads at once while columns are pending.
+  const Map& cspace() const {
     map_.rasterizeAll();
     return map_;
   }
-  /// As obstacles() above, read-only (it rasterises too).
-  const Map& obstacles() const {
-    map_.rasterizeAll();
-    return map_;
-  }
-  /// The map as it stands, pending columns (read as blocked) included: for what needs only the
-  /// circles (collision checks, add / move / remove, which deferral marks for the next plan())
-  /// or looks at what deferral left undone (pendingColumns(), columnsRasterized()), without
-  /// rasterising anything first.
-  const Map& obstacleMapAsIs() const { return map_; }
-  /// As obstacleMapAsIs() above, for changes (add / move / remove).
-  Map& obstacleMapAsIs() { return map_; }
+  /// The obstacles and the collision queries, as they stand: add / move / remove (deferred to
+  /// the next plan() or cspace()), configurationFree, motionFree, clearanceAt, and what deferral
+  /// left undone (pendingColumns(), columnsRasterized()). Nothing is rasterised; cells read here
+  /// count pending columns as blocked, so read cells through cspace().
+  Map& obstacleMap() { return map_; }
+  /// As obstacleMap() above, read-only.
+  const Map& obstacleMap() const { return map_; }
 
   /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping):
   /// circles, or shapes (BasicShape of any capacity: circles, polygons, boxes, a keep-in
@@ -399,7 +393,7 @@ class Planner {
   }
 
   PlannerConfig config_{};
-  mutable Map map_;  // mutable: obstacles() const rasterises pending columns
+  mutable Map map_;  // mutable: cspace() rasterises pending columns
   Workspace workspace_;
   // Path cells of a growable planner's growable result, written before read: never zeroed.
   struct NoScratch {

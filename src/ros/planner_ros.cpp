@@ -394,7 +394,7 @@ void PlannerRos::acceptObstacles(const std::vector<sp::Shape>& shapes, const std
 }
 
 sp::Status PlannerRos::applyObstacles(const std::vector<sp::Shape>& circles) {
-  auto& map = planner_.obstacleMapAsIs();  // changes only: nothing to rasterise first
+  auto& map = planner_.obstacleMap();  // changes only: nothing to rasterise first
   auto same = [](const sp::Shape& a, const sp::Shape& b) {
     if (a.kind != b.kind || a.height != b.height) return false;
     if (a.kind == sp::ShapeKind::kCircle)
@@ -490,7 +490,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   }
   // The core trajectory layer, as scara_plan runs it (src/scenario_runner.hpp).
   sp::SmoothedPath smoothed;
-  sp::smoothPath(planner_.obstacleMapAsIs(), path_.waypoints, params_.limits, &smoothed, stop);
+  sp::smoothPath(planner_.obstacleMap(), path_.waypoints, params_.limits, &smoothed, stop);
   if (smoothed.status == sp::Status::kStopped) {
     out.status = smoothed.status;
     out.detail = stopDetail(params_.planning_timeout, smoothed.failed_stage);
@@ -524,7 +524,7 @@ PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& 
                                                                         : sp::ElbowPreference::kAuto;
   // The same choice as scara_plan's goal_xy (src/scenario_runner.hpp).
   const sp::CartesianGoalChoice choice = sp::chooseCartesianGoals(
-      params_.planner.robot, planner_.obstacleMapAsIs(), sp::Point2(goal.x, goal.y), preference, "goal_position");
+      params_.planner.robot, planner_.obstacleMap(), sp::Point2(goal.x, goal.y), preference, "goal_position");
   if (choice.status != sp::Status::kOk) {
     out.status = choice.status;
     out.detail = (choice.qualifier.empty() ? "" : choice.qualifier.substr(1) + ": ") + choice.detail;
@@ -703,7 +703,7 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
     // A start problem is reported as such even when the Cartesian goal is also bad.
     const sp::Robot& robot = params_.planner.robot;
     if (!robot.withinLimits(start)) return fail(sp::Status::kStartOutOfLimits, "");
-    if (!planner_.obstacleMapAsIs().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
+    if (!planner_.obstacleMap().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
     plan = planToPositionLocked(start, p, elbow, stop, &goal);
   }
   res.planning_time = plan.planning_time;
@@ -777,7 +777,7 @@ bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t,
                                      const std::vector<sp::Shape>& shapes) const {
   // The rest of the motion is exactly the rest of the blended path (lines and certified arcs):
   // the arm follows trajectory.path() at every instant, not the chords between samples.
-  const ShapeListChecker checker(params_.planner.robot, planner_.obstacleMapAsIs().options().clearance, shapes);
+  const ShapeListChecker checker(params_.planner.robot, planner_.obstacleMap().options().clearance, shapes);
   const sp::Trajectory<>& traj = active.trajectory;
   const sp::BlendedPath<>& path = traj.path();
   const auto& knots = traj.knots();
@@ -819,7 +819,7 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
   const sp::Robot& robot = params_.planner.robot;
   const double reach = std::max(robot.link_length[0] + robot.link_radius[0],
                                 robot.link_length[0] + robot.link_length[1] + robot.link_radius[1]) +
-                       planner_.obstacleMapAsIs().options().clearance + 1e-3;  // 1 mm beyond any extra margin used
+                       planner_.obstacleMap().options().clearance + 1e-3;  // 1 mm beyond any extra margin used
   std::vector<sp::Shape> known = previous;
   std::sort(known.begin(), known.end(), shapeLess);
   std::vector<sp::Shape> fresh;
@@ -907,7 +907,7 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
     obstacle_markers = obstacle_markers_;
     trajectory = shown_trajectory_;
     cells = shown_cells_;
-    grid = cspaceToOccupancyGrid(planner_.obstacles(), shown_cells_, params_.style.cspace, params_.base_frame, stamp);
+    grid = cspaceToOccupancyGrid(planner_.cspace(), shown_cells_, params_.style.cspace, params_.base_frame, stamp);
   }
   // The message itself is put together without the planner's lock.
   SceneView scene;

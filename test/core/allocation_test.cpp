@@ -26,9 +26,9 @@ TEST(Allocation, FixedSizePlannerNeverAllocates) {
   const sp::CircleObstacle circles[2] = {{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
   ASSERT_EQ(g_planner.setObstacles(circles, 2), sp::Status::kOk);
   sp::ObstacleId id = sp::kNoObstacle;
-  ASSERT_EQ(g_planner.obstacles().add(sp::CircleObstacle{-0.3, 0.3, 0.05}, &id), sp::Status::kOk);
-  ASSERT_EQ(g_planner.obstacles().move(id, sp::CircleObstacle{-0.3, 0.25, 0.05}), sp::Status::kOk);
-  ASSERT_EQ(g_planner.obstacles().remove(id), sp::Status::kOk);
+  ASSERT_EQ(g_planner.obstacleMap().add(sp::CircleObstacle{-0.3, 0.3, 0.05}, &id), sp::Status::kOk);
+  ASSERT_EQ(g_planner.obstacleMap().move(id, sp::CircleObstacle{-0.3, 0.25, 0.05}), sp::Status::kOk);
+  ASSERT_EQ(g_planner.obstacleMap().remove(id), sp::Status::kOk);
   const sp::JointVector a(sp::degToRad(-117.0), sp::degToRad(-117.0)), b(sp::degToRad(117.0), sp::degToRad(117.0));
   for (int i = 0; i < 10; ++i) ASSERT_EQ(g_planner.plan(a, b, &g_result), sp::Status::kOk);
   EXPECT_EQ(g_allocations.load() - at_start, 0);

@@ -243,12 +243,12 @@ TEST(MotionTimeCostTest, EqualsPlainDijkstraWithTheSameCosts) {
                   static_cast<int>(rng() % static_cast<unsigned>(g.rows()))};
     const Cell gc{static_cast<int>(rng() % static_cast<unsigned>(g.cols())),
                   static_cast<int>(rng() % static_cast<unsigned>(g.rows()))};
-    if (planner.obstacles().blocked(sc) || planner.obstacles().blocked(gc)) continue;
+    if (planner.cspace().blocked(sc) || planner.cspace().blocked(gc)) continue;
     PathResult<> p;
     const Status s = planner.plan(g.centre(sc), g.centre(gc), &p);
     std::vector<bool> blocked(g.cellCount());
     for (int c = 0; c < g.cols(); ++c)
-      for (int r = 0; r < g.rows(); ++r) blocked[g.index(Cell{c, r})] = planner.obstacles().blocked(Cell{c, r});
+      for (int r = 0; r < g.rows(); ++r) blocked[g.index(Cell{c, r})] = planner.cspace().blocked(Cell{c, r});
     const double t1 = g.step(0) / cfg.max_velocity[0], t2 = g.step(1) / cfg.max_velocity[1];
     const double ref = ora::dijkstra(g.cols(), g.rows(), blocked, static_cast<int>(g.index(sc)),
                                      static_cast<int>(g.index(gc)), t1, t2, std::max(t1, t2));

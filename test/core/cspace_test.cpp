@@ -22,7 +22,7 @@ Mismatch compare(const sp::Scenario& s, sp::CellMode mode) {
   sp::Planner<> p;
   EXPECT_EQ(p.configure(cfg), sp::Status::kOk);
   EXPECT_EQ(p.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
-  const std::vector<bool> core = blockedById(p.obstacles());
+  const std::vector<bool> core = blockedById(p.cspace());
   const std::vector<ref::RefVerdict> truth =
       ref::refCSpace(toRef(s.robot), toRef(s.obstacles), s.clearance, s.step[0], s.step[1],
                      mode == sp::CellMode::kConservative);
@@ -72,10 +72,10 @@ TEST(CSpace, ReferenceCaseHasTheExpectedShape) {
   sp::PlannerConfig cfg;
   ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
   ASSERT_EQ(p.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
-  EXPECT_GT(p.obstacles().blockedCount(), 100u);
-  EXPECT_LT(p.obstacles().blockedCount(), 800u);
-  EXPECT_FALSE(p.obstacles().blocked(sp::Cell{0, 0}));
-  EXPECT_FALSE(p.obstacles().blocked(sp::Cell{39, 39}));
+  EXPECT_GT(p.cspace().blockedCount(), 100u);
+  EXPECT_LT(p.cspace().blockedCount(), 800u);
+  EXPECT_FALSE(p.cspace().blocked(sp::Cell{0, 0}));
+  EXPECT_FALSE(p.cspace().blocked(sp::Cell{39, 39}));
   const Mismatch m = compare(s, sp::CellMode::kConservative);
   EXPECT_EQ(m.false_free + m.false_blocked, 0) << m.first;
 }
@@ -107,7 +107,7 @@ TEST(CSpace, ClearanceActsLikeLargerObstacles) {
   ASSERT_EQ(pb.configure(b), sp::Status::kOk);
   ASSERT_EQ(pa.setObstacles(s.obstacles.data(), 2), sp::Status::kOk);
   ASSERT_EQ(pb.setObstacles(inflated.obstacles.data(), 2), sp::Status::kOk);
-  EXPECT_EQ(blockedById(pa.obstacles()), blockedById(pb.obstacles()));
+  EXPECT_EQ(blockedById(pa.cspace()), blockedById(pb.cspace()));
   const Mismatch m = compare(s, sp::CellMode::kConservative);
   EXPECT_EQ(m.false_free + m.false_blocked, 0) << m.first;
 }

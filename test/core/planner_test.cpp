@@ -27,7 +27,7 @@ Outcome planScenario(const sp::Scenario& s, sp::CellMode mode, bool corner_cutti
   EXPECT_EQ(p.configure(cfg), sp::Status::kOk);
   EXPECT_EQ(p.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
   o.status = p.plan(s.start, *s.goal, &o.path);
-  o.blocked = blockedById(p.obstacles());
+  o.blocked = blockedById(p.cspace());
   o.grid = p.grid();
   return o;
 }
@@ -207,7 +207,7 @@ TEST(Planner, StartCellBlockedWhenOnlyTheCellCollides) {
   const sp::ArmPose pose = sp::forwardKinematics(cfg.robot, sp::JointVector(sp::degToRad(-114.5), sp::degToRad(-117.0)));
   const sp::CircleObstacle c[1] = {{pose.tip.x(), pose.tip.y(), 0.002}};
   ASSERT_EQ(p.setObstacles(c, 1), sp::Status::kOk);
-  ASSERT_TRUE(p.obstacles().configurationFree(q));
+  ASSERT_TRUE(p.cspace().configurationFree(q));
   sp::PathResult<> r;
   EXPECT_EQ(p.plan(q, sp::JointVector(sp::degToRad(117.0), sp::degToRad(117.0)), &r), sp::Status::kStartCellBlocked);
   EXPECT_EQ(r.start_cell, 1u);
@@ -275,7 +275,7 @@ TEST(Planner, MotionTimeCostEqualsDijkstraWithTheSameCosts) {
   // refDijkstra uses Euclidean costs; scale the axes so that Euclidean == Chebyshev-in-time is
   // not possible, so compute the motion-time optimum with a tiny Dijkstra here.
   const sp::GridGeometry& g = p.grid();
-  const std::vector<bool> blocked = blockedById(p.obstacles());
+  const std::vector<bool> blocked = blockedById(p.cspace());
   const double t1 = g.step(0) / cfg.max_velocity[0], t2 = g.step(1) / cfg.max_velocity[1];
   std::vector<double> dist(g.cellCount(), 1e300);
   using Item = std::pair<double, int>;
@@ -351,23 +351,23 @@ TEST(Planner, DeferredCSpaceGivesTheEagerResults) {
         const std::string where = "scene " + std::to_string(i) + " seed " + std::to_string(seed) + " " +
                                   sp::toString(mode) + " " + sp::toString(alg);
         ASSERT_EQ(sa, sb) << where;
-        EXPECT_EQ(eager.obstacleMapAsIs().pendingColumns(), 0u);
+        EXPECT_EQ(eager.obstacleMap().pendingColumns(), 0u);
         EXPECT_LE(a.searches, 2u) << where;
         if (sa == sp::Status::kOk) {
           EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost) << where;
           EXPECT_EQ(a.start_cell, b.start_cell);
           EXPECT_EQ(a.goal_cell, b.goal_cell);
           EXPECT_EQ(b.searches, 1u);
-          if (lazy.obstacleMapAsIs().pendingColumns() > 0) ++seen["ok, columns left pending"];
+          if (lazy.obstacleMap().pendingColumns() > 0) ++seen["ok, columns left pending"];
           if (a.searches == 2) ++seen["ok, second search"];
         }
         if (sa == sp::Status::kNoPath) {
           EXPECT_EQ(a.reachable_cells, b.reachable_cells) << where;
-          EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u) << "no path is only said after all columns";
+          EXPECT_EQ(lazy.obstacleMap().pendingColumns(), 0u) << "no path is only said after all columns";
           ++seen["no path"];
         }
         // Whatever plan() left pending, obstacles() shows the exact C-space.
-        EXPECT_EQ(blockedById(lazy.obstacles()), blockedById(eager.obstacles())) << where;
+        EXPECT_EQ(blockedById(lazy.cspace()), blockedById(eager.cspace())) << where;
       }
     }
   }
@@ -388,35 +388,35 @@ TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
   ASSERT_EQ(eager.configure(cfg), sp::Status::kOk);
   ASSERT_EQ(lazy.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
   ASSERT_EQ(eager.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
-  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), 0u);
-  const std::size_t all = eager.obstacleMapAsIs().columnsRasterized();
+  EXPECT_EQ(lazy.obstacleMap().columnsRasterized(), 0u);
+  const std::size_t all = eager.obstacleMap().columnsRasterized();
   sp::PathResult<> a, b;
   ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
   ASSERT_EQ(eager.plan(s.start, *s.goal, &b), sp::Status::kOk);
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.searches, 1u);
-  EXPECT_GT(lazy.obstacleMapAsIs().columnsRasterized(), 0u);
-  EXPECT_LT(lazy.obstacleMapAsIs().columnsRasterized(), all / 2);
-  EXPECT_GT(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+  EXPECT_GT(lazy.obstacleMap().columnsRasterized(), 0u);
+  EXPECT_LT(lazy.obstacleMap().columnsRasterized(), all / 2);
+  EXPECT_GT(lazy.obstacleMap().pendingColumns(), 0u);
   // The same query again: nothing more to rasterise.
-  const std::size_t once = lazy.obstacleMapAsIs().columnsRasterized();
+  const std::size_t once = lazy.obstacleMap().columnsRasterized();
   ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
-  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), once);
+  EXPECT_EQ(lazy.obstacleMap().columnsRasterized(), once);
   // obstacles() completes the C-space: one rasterisation per column and circle in all.
-  EXPECT_EQ(lazy.obstacles().columnsRasterized(), all);
-  EXPECT_EQ(lazy.obstacleMapAsIs().pendingColumns(), 0u);
-  // A change through obstacleMapAsIs() is deferred too: nothing rasterised until plan(), which
+  EXPECT_EQ(lazy.cspace().columnsRasterized(), all);
+  EXPECT_EQ(lazy.obstacleMap().pendingColumns(), 0u);
+  // A change through obstacleMap() is deferred too: nothing rasterised until plan(), which
   // then agrees with the eager planner after the same change.
   sp::CircleObstacle moved = s.obstacles[0].circle;
   moved.x += 0.02;
-  ASSERT_EQ(lazy.obstacleMapAsIs().move(0, moved), sp::Status::kOk);
-  ASSERT_EQ(eager.obstacles().move(0, moved), sp::Status::kOk);
-  EXPECT_EQ(lazy.obstacleMapAsIs().columnsRasterized(), all);
-  EXPECT_GT(lazy.obstacleMapAsIs().pendingColumns(), 0u);
+  ASSERT_EQ(lazy.obstacleMap().move(0, moved), sp::Status::kOk);
+  ASSERT_EQ(eager.obstacleMap().move(0, moved), sp::Status::kOk);
+  EXPECT_EQ(lazy.obstacleMap().columnsRasterized(), all);
+  EXPECT_GT(lazy.obstacleMap().pendingColumns(), 0u);
   ASSERT_EQ(lazy.plan(s.start, *s.goal, &a), sp::Status::kOk);
   ASSERT_EQ(eager.plan(s.start, *s.goal, &b), sp::Status::kOk);
   EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(blockedById(lazy.obstacles()), blockedById(eager.obstacles()));
+  EXPECT_EQ(blockedById(lazy.cspace()), blockedById(eager.cspace()));
 }
 
 TEST(Planner, DeterministicAcrossRuns) {

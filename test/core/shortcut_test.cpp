@@ -170,7 +170,7 @@ TEST(ShortcutTest, RandomScenesWithClearance) {
     PathResult<> grid;
     if (planner.plan(JointVector(ang(rng), ang(rng)), JointVector(ang(rng), ang(rng)), &grid) != Status::kOk) continue;
     ++planned;
-    const auto checker = makeCollisionChecker(planner.obstacles());
+    const auto checker = makeCollisionChecker(planner.cspace());
     Buffer<JointVector, 0> out;
     ShortcutStats st;
     ASSERT_EQ(shortenPath(checker, grid.waypoints, ShortcutOptions{}, &out, &st), Status::kOk);
@@ -198,7 +198,7 @@ TEST(ShortcutTest, EdgeCasesAndBudget) {
   ASSERT_EQ(planner.configure(cfg), Status::kOk);
   const CircleObstacle circles[2] = {{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
   ASSERT_EQ(planner.setObstacles(circles, 2), Status::kOk);
-  const auto checker = makeCollisionChecker(planner.obstacles());
+  const auto checker = makeCollisionChecker(planner.cspace());
   Buffer<JointVector, 0> in, out;
   EXPECT_EQ(shortenPath(checker, in, ShortcutOptions{}, &out), Status::kInvalidArgument);
   ASSERT_TRUE(in.pushBack(JointVector(0.1, 0.2)));

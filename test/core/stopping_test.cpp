@@ -193,7 +193,7 @@ TEST(StoppingTest, RandomBlendedTrajectoriesStopOnThePathWithinLimits) {
   Planner<> planner;
   ASSERT_EQ(planner.configure(cfg), Status::kOk);
   ASSERT_EQ(planner.setObstacles(nullptr, 0), Status::kOk);
-  const auto checker = makeCollisionChecker(planner.obstacles());
+  const auto checker = makeCollisionChecker(planner.cspace());
   Worst worst;
   std::size_t arcs = 0, stops = 0;
   for (int c = 0; c < 12; ++c) {
@@ -236,7 +236,7 @@ TEST(StoppingTest, ReferenceCaseStopsFromEveryInstant) {
   ASSERT_EQ(planner.plan(JointVector(degToRad(-117.0), degToRad(-117.0)), JointVector(degToRad(117.0), degToRad(117.0)),
                          &grid),
             Status::kOk);
-  const auto checker = makeCollisionChecker(planner.obstacles());
+  const auto checker = makeCollisionChecker(planner.cspace());
   Buffer<JointVector, 0> shortened;
   ASSERT_EQ(shortenPath(checker, grid.waypoints, ShortcutOptions{}, &shortened), Status::kOk);
   BlendedPath<> path;

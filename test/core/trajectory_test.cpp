@@ -71,7 +71,7 @@ void plan(const Scene& sc, Planned* p) {
   ASSERT_EQ(p->planner.setObstacles(sc.circles.data(), sc.circles.size()), Status::kOk);
   p->status = p->planner.plan(sc.start, sc.goal, &p->grid);
   if (p->status != Status::kOk) return;
-  const auto checker = makeCollisionChecker(p->planner.obstacles());
+  const auto checker = makeCollisionChecker(p->planner.cspace());
   ASSERT_EQ(shortenPath(checker, p->grid.waypoints, ShortcutOptions{}, &p->shortened), Status::kOk);
 }
 
@@ -201,7 +201,7 @@ TEST(TrajectoryTest, ReferenceCaseNearTimeOptimalAndWithinLimits) {
   Planned p;
   plan(referenceScene(), &p);
   ASSERT_EQ(p.status, Status::kOk);
-  const auto checker = makeCollisionChecker(p.planner.obstacles());
+  const auto checker = makeCollisionChecker(p.planner.cspace());
   BlendedPath<> path;
   BlendStats bs;
   ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path, &bs), Status::kOk);
@@ -258,7 +258,7 @@ TEST(TrajectoryTest, RandomScenesAreCollisionFreeWithinLimitsAndNearOptimal) {
     JointLimits l;
     l.max_velocity = {vel(rng), vel(rng)};
     l.max_acceleration = {acc(rng), acc(rng)};
-    const auto checker = makeCollisionChecker(p.planner.obstacles());
+    const auto checker = makeCollisionChecker(p.planner.cspace());
     BlendedPath<> path;
     ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path), Status::kOk);
     Trajectory<> tr;
@@ -341,7 +341,7 @@ void blendedReference(Scene* sc, Planned* p, BlendedPath<>* path) {
   sc->clearance = 0.01;
   plan(*sc, p);
   ASSERT_EQ(p->status, Status::kOk);
-  ASSERT_EQ(blendPath(makeCollisionChecker(p->planner.obstacles()), p->shortened, BlendOptions{}, path), Status::kOk);
+  ASSERT_EQ(blendPath(makeCollisionChecker(p->planner.cspace()), p->shortened, BlendOptions{}, path), Status::kOk);
 }
 
 TEST(TrajectoryTest, EveryBlendArcIsCollisionFree) {
@@ -372,7 +372,7 @@ TEST(TrajectoryTest, PieceFreeCertifiesLinesAndArcs) {
   Planned p;
   BlendedPath<> path;
   ASSERT_NO_FATAL_FAILURE(blendedReference(&sc, &p, &path));
-  const auto checker = makeCollisionChecker(p.planner.obstacles());
+  const auto checker = makeCollisionChecker(p.planner.cspace());
   int arcs = 0, lines = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const PathPiece& pc = path[i];
@@ -391,7 +391,7 @@ TEST(TrajectoryTest, PieceFreeCertifiesLinesAndArcs) {
     cfg.cspace.clearance = sc.clearance;
     ASSERT_EQ(blocked.configure(cfg), Status::kOk);
     ASSERT_EQ(blocked.setObstacles(more.data(), more.size()), Status::kOk);
-    EXPECT_FALSE(pieceFree(makeCollisionChecker(blocked.obstacles()), pc)) << "piece " << i;
+    EXPECT_FALSE(pieceFree(makeCollisionChecker(blocked.cspace()), pc)) << "piece " << i;
   }
   EXPECT_GE(arcs, 1);
   EXPECT_GE(lines, 1);
@@ -554,7 +554,7 @@ TEST(TrajectoryTest, ElbowFlipsAreFoundWhereQ2ChangesSign) {
     Planner<> planner;
     PlannerConfig cfg;
     EXPECT_EQ(planner.configure(cfg), Status::kOk);
-    const auto checker = makeCollisionChecker(planner.obstacles());
+    const auto checker = makeCollisionChecker(planner.cspace());
     BlendedPath<> path;
     BlendOptions bo;
     bo.max_deviation = max_deviation;
@@ -596,7 +596,7 @@ TEST(TrajectoryTest, MinimumClearanceMatchesDenseSampling) {
   Planned p;
   plan(referenceScene(), &p);
   ASSERT_EQ(p.status, Status::kOk);
-  const auto checker = makeCollisionChecker(p.planner.obstacles());
+  const auto checker = makeCollisionChecker(p.planner.cspace());
   BlendedPath<> path;
   ASSERT_EQ(blendPath(checker, p.shortened, BlendOptions{}, &path), Status::kOk);
   const ClearanceResult c = minimumClearance(checker, path);
@@ -624,7 +624,7 @@ TEST(TrajectoryTest, FixedStorageDoesNotAllocate) {
   ASSERT_EQ(planner.plan(JointVector(degToRad(-117.0), degToRad(-117.0)), JointVector(degToRad(117.0), degToRad(117.0)),
                          &grid),
             Status::kOk);
-  const auto checker = makeCollisionChecker(planner.obstacles());
+  const auto checker = makeCollisionChecker(planner.cspace());
   static Buffer<JointVector, 256> shortened;
   static BlendedPath<512> path;
   static Trajectory<512, 4096> tr;

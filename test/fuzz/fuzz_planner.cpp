@@ -157,7 +157,7 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
       const Model m = h.model();
       FUZZ_CHECK(ref::refMargin(m.robot, m.circles, m.clearance, q.x(), q.y()) < 1e-9);
 #else
-      FUZZ_CHECK(!h.planner.obstacles().configurationFree(q));
+      FUZZ_CHECK(!h.planner.cspace().configurationFree(q));
 #endif
       return;
     }
@@ -186,7 +186,7 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
   for (std::size_t i = 0; i < res.cell_ids.size(); ++i) {
     Cell c;
     FUZZ_CHECK(grid.cellOfId(res.cell_ids[i], &c));
-    FUZZ_CHECK(!h.planner.obstacles().blocked(c));
+    FUZZ_CHECK(!h.planner.cspace().blocked(c));
     if (i > 0) FUZZ_CHECK(std::abs(c.col - prev.col) <= 1 && std::abs(c.row - prev.row) <= 1 &&
                           !(c.col == prev.col && c.row == prev.row));
     prev = c;
@@ -203,7 +203,7 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
     FUZZ_CHECK(c.collision_free || c.work_cap_hit);
   }
 #else
-  for (std::size_t i = 0; i < w.size(); ++i) FUZZ_CHECK(h.planner.obstacles().configurationFree(w[i]));
+  for (std::size_t i = 0; i < w.size(); ++i) FUZZ_CHECK(h.planner.cspace().configurationFree(w[i]));
 #endif
 }
 
@@ -279,7 +279,7 @@ void run(FuzzedDataProvider& p, bool fixed) {
   const int ops = p.ConsumeIntegralInRange<int>(1, kMaxOps);
   for (int op = 0; op < ops && p.remaining_bytes() > 0; ++op) {
     const std::uint8_t what = p.ConsumeIntegral<std::uint8_t>() % 6;
-    auto& map = h->planner.obstacles();
+    auto& map = h->planner.obstacleMap();
     switch (what) {
       case 0: {  // add
         const CircleObstacle c = makeCircle(p, reach);

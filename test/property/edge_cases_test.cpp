@@ -35,7 +35,7 @@ struct EdgeCase {
   }
   /// "" when the C-space agrees with the reference (both directions, tolerance rules).
   std::string cspaceProblems(double ref_tol = kRefTol) const {
-    return auditCSpace(planner->obstacles(), cfg.step, ref_tol).problems;
+    return auditCSpace(planner->cspace(), cfg.step, ref_tol).problems;
   }
   /// Plans and audits: "" for a valid outcome, else the problem. *status receives the status.
   std::string planAndAudit(const JointVector& start, const JointVector& goal, Status* status,
@@ -77,7 +77,7 @@ TEST(EdgeCases, ObstacleTangentToUpperArm) {
     ASSERT_EQ(s.build(), Status::kOk);
     const JointVector touching(0.0, degToRad(-90.0));  // forearm turned away from the circle
     EXPECT_EQ(s.margin(touching), 0.0);
-    EXPECT_TRUE(s.planner->obstacles().configurationFree(touching)) << "touching is not a collision";
+    EXPECT_TRUE(s.planner->cspace().configurationFree(touching)) << "touching is not a collision";
     EXPECT_EQ(s.cspaceProblems(), "") << sp::toString(mode);
     Status st;
     EXPECT_EQ(s.planAndAudit(touching, JointVector(degToRad(-55.5), degToRad(-100.5)), &st), "");
@@ -94,7 +94,7 @@ TEST(EdgeCases, ObstacleTangentToForearm) {
     ASSERT_EQ(s.build(), Status::kOk);
     const JointVector touching(0.0, 0.0);
     EXPECT_EQ(s.margin(touching), 0.0);
-    EXPECT_TRUE(s.planner->obstacles().configurationFree(touching));
+    EXPECT_TRUE(s.planner->cspace().configurationFree(touching));
     EXPECT_EQ(s.cspaceProblems(), "") << sp::toString(mode);
     Status st;
     EXPECT_EQ(s.planAndAudit(touching, JointVector(degToRad(80.0), degToRad(60.0)), &st), "");
@@ -111,7 +111,7 @@ TEST(EdgeCases, ObstacleTouchingTheBase) {
     s.circles = {{0.1, 0.0, 0.1}};
     ASSERT_EQ(s.build(), Status::kOk);
     EXPECT_EQ(s.cspaceProblems(), "") << sp::toString(mode);
-    EXPECT_EQ(s.planner->obstacles().blockedCount(), s.planner->grid().cellCount()) << sp::toString(mode);
+    EXPECT_EQ(s.planner->cspace().blockedCount(), s.planner->grid().cellCount()) << sp::toString(mode);
     const JointVector away(s.cfg.robot.limits[0].upper, 0.0);  // 180 deg
     EXPECT_GE(s.margin(away), 0.0);
     Status st;
@@ -127,7 +127,7 @@ TEST(EdgeCases, ObstacleCentredOnTheBase) {
   s.cfg = config(0.35, 0.25, -120, 120, -120, 120, 6, 6);
   s.circles = {{0.0, 0.0, 0.01}};
   ASSERT_EQ(s.build(), Status::kOk);
-  EXPECT_EQ(s.planner->obstacles().blockedCount(), s.planner->grid().cellCount());
+  EXPECT_EQ(s.planner->cspace().blockedCount(), s.planner->grid().cellCount());
   Status st;
   EXPECT_EQ(s.planAndAudit(JointVector(0.1, 0.1), JointVector(0.2, 0.2), &st), "");
   EXPECT_EQ(st, Status::kStartInCollision);
@@ -154,7 +154,7 @@ TEST(EdgeCases, ZeroRadiusObstacleWithZeroToleranceBlocksNothing) {
   s.cfg.cspace.tolerance = 0.0;
   s.circles = {{0.4, 0.1, 0.0}, {0.1, 0.0, 0.0}};
   ASSERT_EQ(s.build(), Status::kOk);
-  EXPECT_EQ(s.planner->obstacles().blockedCount(), 0u);
+  EXPECT_EQ(s.planner->cspace().blockedCount(), 0u);
   Status st;
   EXPECT_EQ(s.planAndAudit(JointVector(-2.0, -2.0), JointVector(2.0, 2.0), &st), "");
   EXPECT_EQ(st, Status::kOk);
@@ -168,7 +168,7 @@ TEST(EdgeCases, ZeroRadiusObstacleWithCapsuleLinks) {
     s.cfg.robot.link_radius = {0.03, 0.02};
     s.circles = {{0.3, 0.3, 0.0}, {-0.2, -0.35, 0.0}};
     ASSERT_EQ(s.build(), Status::kOk);
-    EXPECT_GT(s.planner->obstacles().blockedCount(), 0u);
+    EXPECT_GT(s.planner->cspace().blockedCount(), 0u);
     EXPECT_EQ(s.cspaceProblems(), "") << sp::toString(mode);
   }
 }
@@ -180,7 +180,7 @@ TEST(EdgeCases, ObstacleCoveringTheWholeWorkspace) {
       s.cfg = config(0.35, 0.25, -180, 180, -180, 180, 12, 12, mode);
       s.circles = {c};
       ASSERT_EQ(s.build(), Status::kOk);
-      EXPECT_EQ(s.planner->obstacles().blockedCount(), s.planner->grid().cellCount());
+      EXPECT_EQ(s.planner->cspace().blockedCount(), s.planner->grid().cellCount());
       Status st;
       EXPECT_EQ(s.planAndAudit(JointVector(0.0, 0.0), JointVector(1.0, 1.0), &st), "");
       EXPECT_EQ(st, Status::kStartInCollision);
@@ -233,7 +233,7 @@ TEST(EdgeCases, CoordinatesAtTheDocumentedMaximumAreAcceptedBeyondRejected) {
   EdgeCase s;
   s.cfg = config(0.35, 0.25, -120, 120, -120, 120, 6, 6);
   ASSERT_EQ(s.build(), Status::kOk);
-  auto& map = s.planner->obstacles();
+  auto& map = s.planner->cspace();
   EXPECT_EQ(map.add({sp::kMaxCoordinate, -sp::kMaxCoordinate, sp::kMaxCoordinate}), Status::kOk);
   EXPECT_EQ(map.add({std::nextafter(sp::kMaxCoordinate, 2e6), 0.0, 1.0}), Status::kInvalidObstacle);
   EXPECT_EQ(map.add({0.0, 0.0, std::nextafter(sp::kMaxCoordinate, 2e6)}), Status::kInvalidObstacle);
@@ -274,7 +274,7 @@ TEST(EdgeCases, OneByOneGrid) {
     Status st;
     const JointVector a(degToRad(-29.0), degToRad(11.0)), b(degToRad(29.0), degToRad(49.0));
     EXPECT_EQ(s.planAndAudit(a, b, &st, &r), "");
-    if (!s.planner->obstacles().blocked(sp::Cell{0, 0})) {
+    if (!s.planner->cspace().blocked(sp::Cell{0, 0})) {
       EXPECT_EQ(st, Status::kOk) << sp::toKey(st);
       EXPECT_EQ(r.cell_ids.size(), 1u);
       EXPECT_EQ(r.cost, 0.0);
@@ -298,7 +298,7 @@ TEST(EdgeCases, OneByNAndNByOneGrids) {
       sp::PathResult<> r;
       EXPECT_EQ(s.planAndAudit(a, b, &st, &r), "");
       if (st == Status::kNoPath) {
-        const std::vector<bool> blocked = auditCSpace(s.planner->obstacles(), s.cfg.step).core_blocked;
+        const std::vector<bool> blocked = auditCSpace(s.planner->cspace(), s.cfg.step).core_blocked;
         const ref::RefDijkstraResult d =
             ref::refDijkstra(s.planner->grid().cols(), s.planner->grid().rows(), s.cfg.step[0], s.cfg.step[1],
                              blocked, static_cast<int>(r.start_cell), static_cast<int>(r.goal_cell), true);
@@ -362,8 +362,8 @@ TEST(EdgeCases, StartOnACellBoundaryNextToABlockedCell) {
     int tried = 0;
     for (int col = 1; col < g.cols() && tried < 20; ++col) {
       for (int row = 0; row < g.rows() && tried < 20; ++row) {
-        const bool left = s.planner->obstacles().blocked(sp::Cell{col - 1, row});
-        const bool right = s.planner->obstacles().blocked(sp::Cell{col, row});
+        const bool left = s.planner->cspace().blocked(sp::Cell{col - 1, row});
+        const bool right = s.planner->cspace().blocked(sp::Cell{col, row});
         if (left == right) continue;
         const JointVector q(g.edge(0, col), g.centre(1, row));
         if (s.margin(q) <= 1e-6) continue;
@@ -378,7 +378,7 @@ TEST(EdgeCases, StartOnACellBoundaryNextToABlockedCell) {
         if (st == Status::kOk) {
           sp::Cell first;
           ASSERT_TRUE(g.cellOfId(r.cell_ids[0], &first));
-          EXPECT_FALSE(s.planner->obstacles().blocked(first));
+          EXPECT_FALSE(s.planner->cspace().blocked(first));
           EXPECT_EQ(first.col, left ? col : col - 1);
         }
       }
@@ -410,7 +410,7 @@ TEST(EdgeCases, JointLimitExactlyAtABlockedBand) {
     t.circles = s.circles;
     ASSERT_EQ(t.build(), Status::kOk);
     EXPECT_EQ(t.cspaceProblems(), "") << sp::toString(mode);
-    EXPECT_EQ(t.planner->obstacles().blockedCount(), t.planner->grid().cellCount());
+    EXPECT_EQ(t.planner->cspace().blockedCount(), t.planner->grid().cellCount());
   }
 }
 
@@ -456,13 +456,13 @@ TEST(InputLimits, FixedCapacityPlannerRefusesLargerGridsAndMoreObstacles) {
   EXPECT_EQ(p->configure(config(0.35, 0.25, -120, 120, -120, 120, 6, 6)), Status::kCapacityExceeded);
   ASSERT_EQ(p->configure(config(0.35, 0.25, -120, 120, -120, 120, 12, 12)), Status::kOk);
   const sp::CircleObstacle c{0.3, 0.3, 0.02};
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(p->obstacles().add(c), Status::kOk);
-  EXPECT_EQ(p->obstacles().add(c), Status::kCapacityExceeded);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(p->obstacleMap().add(c), Status::kOk);
+  EXPECT_EQ(p->obstacleMap().add(c), Status::kCapacityExceeded);
   const sp::CircleObstacle four[4] = {c, c, c, c};
   std::size_t bad = 99;
   EXPECT_EQ(p->setObstacles(four, 4, &bad), Status::kCapacityExceeded);
   EXPECT_EQ(bad, 3u);
-  EXPECT_EQ(p->obstacles().obstacleCount(), 0u);
+  EXPECT_EQ(p->cspace().obstacleCount(), 0u);
 }
 
 TEST(InputLimits, DynamicMapRefusesObstaclesBeyondKMaxObstacles) {
@@ -618,7 +618,7 @@ TEST(Regression, TrajectoryAccelerationWithinLimitsAtEveryKnot) {
   ASSERT_EQ(s.planner->plan(JointVector(1.7802358370342155, 0.91629785729702329),
                             JointVector(-0.94051640975595774, 3.0892327760299634), &r),
             Status::kOk);
-  const auto checker = sp::makeCollisionChecker(s.planner->obstacles());
+  const auto checker = sp::makeCollisionChecker(s.planner->cspace());
   sp::Buffer<JointVector, 0> shortened;
   ASSERT_EQ(sp::shortenPath(checker, r.waypoints, sp::ShortcutOptions{}, &shortened), Status::kOk);
   sp::BlendedPath<> bp;

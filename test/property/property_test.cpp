@@ -269,7 +269,7 @@ double since(std::chrono::steady_clock::time_point t) {
 /// that are added and removed again, and some circles first placed elsewhere and moved.
 template <typename P>
 std::string buildIncrementally(Gen& g, const Case& k, P* planner) {
-  auto& map = planner->obstacles();
+  auto& map = planner->cspace();
   std::vector<sp::ObstacleId> decoys;
   std::vector<std::size_t> order(k.circles.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -319,7 +319,7 @@ std::string checkCase(const Case& k, std::uint64_t case_seed, Stats* st) {
 
   // 1. C-space.
   auto tp = std::chrono::steady_clock::now();
-  const CSpaceAudit cs_audit = auditCSpace(planner.obstacles(), k.cfg.step);
+  const CSpaceAudit cs_audit = auditCSpace(planner.cspace(), k.cfg.step);
   st->t_ref_cspace += since(tp);
   st->cells += cs_audit.cells;
   st->ambiguous += cs_audit.ambiguous;
@@ -417,7 +417,7 @@ std::string checkCase(const Case& k, std::uint64_t case_seed, Stats* st) {
       {
         // The trajectory layer on top of the path: shorten, blend, time; all of it audited.
         tp = std::chrono::steady_clock::now();
-        const auto checker = sp::makeCollisionChecker(planner.obstacles());
+        const auto checker = sp::makeCollisionChecker(planner.cspace());
         sp::Buffer<sp::JointVector, 0> shortened;
         const sp::Status ss = sp::shortenPath(checker, w, sp::ShortcutOptions{}, &shortened);
         sp::BlendedPath<> blended;

@@ -327,7 +327,7 @@ TEST(CorePipeline, ReferenceCaseIsValidAndFasterThanStoppingAtEveryWaypoint) {
   sp::PathResult<> path;
   ASSERT_EQ(planner.plan(start, goal, &path), sp::Status::kOk);
   sp::SmoothedPath sm;
-  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
+  sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &sm);
   ASSERT_EQ(sm.status, sp::Status::kOk) << sm.failed_stage;
   EXPECT_GT(sm.blend_stats.blended, 0u);
   sp::Buffer<sp::TrajectoryState, 0> samples;
@@ -361,7 +361,7 @@ TEST(CorePipeline, OnePointPathIsOneSampleAtRest) {
   const sp::JointVector q(0.3, 0.4);
   ASSERT_EQ(planner.plan(q, q, &path), sp::Status::kOk);
   sp::SmoothedPath sm;
-  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
+  sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &sm);
   ASSERT_EQ(sm.status, sp::Status::kOk) << sm.failed_stage;
   EXPECT_EQ(sm.trajectory.duration(), 0.0);
   sp::Buffer<sp::TrajectoryState, 0> samples;
@@ -382,7 +382,7 @@ TEST(CorePipeline, BadLimitsFailInTimeParameterisation) {
   sp::JointLimits bad = nodeLimits();
   bad.max_acceleration[1] = 0.0;
   sp::SmoothedPath sm;
-  sp::smoothPath(planner.obstacles(), path.waypoints, bad, &sm);
+  sp::smoothPath(planner.cspace(), path.waypoints, bad, &sm);
   EXPECT_EQ(sm.status, sp::Status::kInvalidArgument);
   EXPECT_EQ(sm.failed_stage, "time parameterisation");
   bad = nodeLimits();
@@ -419,7 +419,7 @@ TEST(CorePipeline, AStopEndsTheStageItComesIn) {
   planReference(&planner, &path);
   if (HasFatalFailure()) return;
   sp::SmoothedPath plain;
-  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &plain);
+  sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &plain);
   ASSERT_EQ(plain.status, sp::Status::kOk);
 
   const std::vector<std::string> order{"shortening", "blending", "time parameterisation"};
@@ -429,7 +429,7 @@ TEST(CorePipeline, AStopEndsTheStageItComesIn) {
     ASSERT_LT(fire_at, 100000u) << "the stop was never polled to the end";
     CountingStop counter{fire_at, 0};
     sp::SmoothedPath sm;
-    sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm, sp::StopPredicate{&CountingStop::fn, &counter});
+    sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &sm, sp::StopPredicate{&CountingStop::fn, &counter});
     if (sm.status == sp::Status::kOk) {
       EXPECT_EQ(sm.trajectory.duration(), plain.trajectory.duration());
       EXPECT_EQ(sm.smoothed.size(), plain.smoothed.size());
@@ -484,7 +484,7 @@ TEST(PlanReply, SerialisesToTheBytesOfThePlanResponseMessage) {
   planReference(&planner, &path);
   if (HasFatalFailure()) return;
   sp::SmoothedPath sm;
-  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
+  sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &sm);
   ASSERT_EQ(sm.status, sp::Status::kOk) << sm.failed_stage;
   const double T = sm.trajectory.duration();
   for (double period : {0.004, 0.001, T / 5.0, 0.1, 10.0}) {
@@ -544,7 +544,7 @@ TEST(CSpaceGrid, LayoutMatchesCellIdsAndCollidingCentresAreBlocked) {
   const std::vector<sp::CircleObstacle> circles{{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
   ASSERT_EQ(planner.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
   spr::CSpaceLayout layout;
-  const auto grid = spr::cspaceToOccupancyGrid(planner.obstacles(), {1, 2, 1600}, layout, "base", ros::Time(1.0));
+  const auto grid = spr::cspaceToOccupancyGrid(planner.cspace(), {1, 2, 1600}, layout, "base", ros::Time(1.0));
   ASSERT_EQ(grid.info.width, 40u);
   ASSERT_EQ(grid.info.height, 40u);
   EXPECT_NEAR(grid.info.resolution, 1.0 / 40.0, 1e-7);
@@ -577,7 +577,7 @@ TEST(Markers, ShowObstaclesArmTraceAndPath) {
   sp::PathResult<> path;
   ASSERT_EQ(planner.plan(sp::JointVector(-1.0, -1.0), sp::JointVector(1.0, 1.0), &path), sp::Status::kOk);
   sp::SmoothedPath sm;
-  sp::smoothPath(planner.obstacles(), path.waypoints, nodeLimits(), &sm);
+  sp::smoothPath(planner.cspace(), path.waypoints, nodeLimits(), &sm);
   ASSERT_EQ(sm.status, sp::Status::kOk);
   const sp::Trajectory<>& traj = sm.trajectory;
   const std::vector<std::uint32_t> cells{1, 2};
