@@ -87,6 +87,18 @@ inline ShapeError validate(const Point2* v, std::size_t n, std::size_t capacity,
     if (v[i] == v[(i + 1) % n]) return fail(ShapeError::kRepeatedVertex, (i + 1) % n);
     extent = std::max(extent, (v[i] - v[0]).norm());
   }
+  // All vertices on one line: zero area (before the simplicity test, which would call its
+  // folded-back edges crossing).
+  {
+    std::size_t far = 1;
+    for (std::size_t i = 1; i < n; ++i)
+      if ((v[i] - v[0]).norm() > (v[far] - v[0]).norm()) far = i;
+    const Point2 axis = v[far] - v[0];
+    bool collinear = true;
+    for (std::size_t i = 1; i < n && collinear; ++i)
+      collinear = std::fabs(cross(axis, v[i] - v[0])) <= 1e-12 * axis.squaredNorm();
+    if (collinear) return fail(ShapeError::kZeroArea, 0);
+  }
   // Any two non-adjacent edges must be disjoint; adjacent edges may share only their vertex.
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& a = v[i];
