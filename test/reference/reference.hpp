@@ -12,8 +12,17 @@
 //     sin(q1+q2)).  Link 1 = segment O-E (capsule half-width r1), link 2 =
 //     segment E-T (half-width r2).
 //   * margin = min over circles and links of
-//       dist(circle centre, link segment) - (R + r_k + clearance).
-//     A configuration collides iff margin < 0 (touching is not a collision).
+//       dist(circle centre, link segment) - (R + r_k + clearance),
+//     and over polygons (RefPolygon: obstacles, and keep-in fences whose
+//     outside is forbidden) and links of
+//       min over axis points p of sd(p) - (r_k + clearance),
+//     sd(p) = signed distance of p from the forbidden region (negative in
+//     its open part).  A configuration collides iff margin < 0 (touching is
+//     not a collision); with r_k + clearance = 0 a link collides with a
+//     polygon iff its axis meets the polygon's interior (a fence: iff some
+//     axis point lies strictly outside).  Every pair margin is 1-Lipschitz in
+//     the Hausdorff distance of the link axes, which is what the subdivision
+//     classifiers below rely on.
 //   * Grid: n1 = (hi1-lo1)/s1 columns, n2 = (hi2-lo2)/s2 rows; cell (col,row)
 //     is the closed box [lo1+col*s1, lo1+(col+1)*s1] x [lo2+row*s2,
 //     lo2+(row+1)*s2]; id = row*n1 + col + 1.
@@ -54,6 +63,20 @@ struct RefRobot {
 
 struct RefCircle {
   double x, y, r;
+};
+
+// A simple polygon (edges do not cross), vertices in either orientation.
+// keep_in = false: an obstacle, its interior and boundary forbidden;
+// keep_in = true: a fence, its outside forbidden (every link must stay in).
+struct RefPolygon {
+  std::vector<std::array<double, 2>> vertices;
+  bool keep_in = false;
+};
+
+// Everything the arm must avoid: circles, polygon obstacles and fences.
+struct RefWorld {
+  std::vector<RefCircle> circles;
+  std::vector<RefPolygon> polygons;
 };
 
 enum class RefVerdict { kFree, kBlocked, kAmbiguous };
@@ -194,24 +217,297 @@ inline ArmPose armPose(const RefRobot& robot, double q1, double q2) {
   return p;
 }
 
-// Obstacles with the per-link inflated radii precomputed, and the list of
+// ---------------------------------------------------------------------------
+// Polygon geometry (own implementation: orientation tests, winding number,
+// point/segment distances).  Polygon region = interior plus boundary.
+// ---------------------------------------------------------------------------
+
+// Twice the signed area of the triangle (a, b, c): > 0 when c lies left of a->b.
+inline double orient(double ax, double ay, double bx, double by, double cx,
+                     double cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+// c, known collinear with [a, b], lies within its bounding box.
+inline bool withinBox(double ax, double ay, double bx, double by, double cx,
+                      double cy) {
+  return std::min(ax, bx) <= cx && cx <= std::max(ax, bx) &&
+         std::min(ay, by) <= cy && cy <= std::max(ay, by);
+}
+
+// Do the closed segments [a, b] and [c, d] share a point?
+inline bool segmentsMeet(double ax, double ay, double bx, double by, double cx,
+                         double cy, double dx, double dy) {
+  const double o1 = orient(ax, ay, bx, by, cx, cy);
+  const double o2 = orient(ax, ay, bx, by, dx, dy);
+  const double o3 = orient(cx, cy, dx, dy, ax, ay);
+  const double o4 = orient(cx, cy, dx, dy, bx, by);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) &&
+      ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+    return true;
+  if (o1 == 0 && withinBox(ax, ay, bx, by, cx, cy)) return true;
+  if (o2 == 0 && withinBox(ax, ay, bx, by, dx, dy)) return true;
+  if (o3 == 0 && withinBox(cx, cy, dx, dy, ax, ay)) return true;
+  if (o4 == 0 && withinBox(cx, cy, dx, dy, bx, by)) return true;
+  return false;
+}
+
+// Distance between the closed segments [a, b] and [c, d]: 0 when they meet,
+// else the least of the four endpoint-to-segment distances (the closest pair
+// of two disjoint segments always involves an endpoint).
+inline double distSegmentSegment(double ax, double ay, double bx, double by,
+                                 double cx, double cy, double dx, double dy) {
+  if (segmentsMeet(ax, ay, bx, by, cx, cy, dx, dy)) return 0.0;
+  return std::min(std::min(distPointSegment(ax, ay, cx, cy, dx, dy),
+                           distPointSegment(bx, by, cx, cy, dx, dy)),
+                  std::min(distPointSegment(cx, cy, ax, ay, bx, by),
+                           distPointSegment(dx, dy, ax, ay, bx, by)));
+}
+
+// A polygon as the reference stores it: vertices, the sign of its forbidden
+// side and an enclosing circle (for culling).
+struct PolyData {
+  std::vector<double> x, y;
+  // +1: obstacle (interior and boundary forbidden); -1: keep-in fence
+  // (outside forbidden).
+  double sigma = 1.0;
+  double cx = 0, cy = 0, rad = 0;
+};
+
+inline std::size_t polySize(const PolyData& P) { return P.x.size(); }
+
+// Winding number of the closed vertex chain around p (meaningful off the
+// boundary; for a simple polygon 0 outside, +-1 inside).
+inline int windingNumber(const PolyData& P, double px, double py) {
+  const std::size_t n = polySize(P);
+  int w = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    const double x0 = P.x[i], y0 = P.y[i], x1 = P.x[k], y1 = P.y[k];
+    if (y0 <= py) {
+      if (y1 > py && orient(x0, y0, x1, y1, px, py) > 0) ++w;
+    } else if (y1 <= py && orient(x0, y0, x1, y1, px, py) < 0) {
+      --w;
+    }
+  }
+  return w;
+}
+
+inline double pointBoundaryDist(const PolyData& P, double px, double py) {
+  const std::size_t n = polySize(P);
+  double d = kInf;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    d = std::min(d, distPointSegment(px, py, P.x[i], P.y[i], P.x[k], P.y[k]));
+  }
+  return d;
+}
+
+// Signed distance of p from the forbidden region's boundary, negative inside
+// the open forbidden region: sigma * (distance to the boundary, negated inside
+// the polygon).  1-Lipschitz in p.
+inline double signedForbidden(const PolyData& P, double px, double py) {
+  const double e = pointBoundaryDist(P, px, py);
+  if (e == 0.0) return 0.0;
+  const bool inside = windingNumber(P, px, py) != 0;
+  return P.sigma * (inside ? -e : e);
+}
+
+inline double segmentBoundaryDist(const PolyData& P, double ax, double ay,
+                                  double bx, double by) {
+  const std::size_t n = polySize(P);
+  double d = kInf;
+  for (std::size_t i = 0; i < n && d > 0.0; ++i) {
+    const std::size_t k = (i + 1) % n;
+    d = std::min(d, distSegmentSegment(ax, ay, bx, by, P.x[i], P.y[i], P.x[k],
+                                       P.y[k]));
+  }
+  return d;
+}
+
+// Real roots of A t^2 + B t + C in [0, 1] (slightly beyond, clamped), plus the
+// parabola's apex (a near-double root that rounding made complex) when it lies
+// there.  A superset of candidate points is harmless: each is a real point.
+inline void pushRoots(double A, double B, double C, std::vector<double>* out) {
+  auto keep = [&](double t) {
+    if (std::isfinite(t) && t >= -1e-12 && t <= 1.0 + 1e-12)
+      out->push_back(std::min(1.0, std::max(0.0, t)));
+  };
+  const double scale = std::fabs(A) + std::fabs(B) + std::fabs(C);
+  if (!(scale > 0.0)) return;  // identically zero: no isolated root
+  if (std::fabs(A) <= 1e-14 * scale) {
+    if (B != 0.0) keep(-C / B);
+    return;
+  }
+  keep(-B / (2.0 * A));
+  const double disc = B * B - 4.0 * A * C;
+  if (disc < 0.0) return;
+  const double sq = std::sqrt(disc);
+  const double qq = -0.5 * (B + (B >= 0 ? sq : -sq));
+  keep(qq / A);
+  if (qq != 0.0) keep(C / qq);
+}
+
+// min over t in [0, 1] of signedForbidden(a + t (b - a)), computed exactly
+// (up to rounding): along the segment, the distance to the boundary is the
+// lower envelope of the distances d_i(t) to the edges, each convex in t and
+// piecewise the root of a quadratic (vertex c, line of the edge, vertex d).
+// Within a stretch of the open forbidden region the envelope's maximum (the
+// depth) is reached at a segment end, at a point where two d_i are equal, or
+// on a flat stretch that ends at such a point or at the end of a quadratic
+// piece.  All of those are candidates; the least signed value over them is
+// the minimum.  Cost O(n^3): used only where the quick estimate is shallow.
+inline double exactSegmentMinSigned(const PolyData& P, double ax, double ay,
+                                    double bx, double by) {
+  const std::size_t n = polySize(P);
+  const double rx = bx - ax, ry = by - ay;
+  const double rr = rx * rx + ry * ry;
+  // Squared distance to edge i as up to three quadratics in t.
+  struct Quad {
+    double a, b, c;
+  };
+  std::vector<std::array<Quad, 3>> q(n);
+  std::vector<double> cand{0.0, 1.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    const double cx = P.x[i], cy = P.y[i], dx = P.x[k], dy = P.y[k];
+    const double sx = dx - cx, sy = dy - cy, ss = sx * sx + sy * sy;
+    const double wx = ax - cx, wy = ay - cy;
+    const double vx = ax - dx, vy = ay - dy;
+    q[i][0] = {rr, 2.0 * (wx * rx + wy * ry), wx * wx + wy * wy};
+    q[i][1] = {rr, 2.0 * (vx * rx + vy * ry), vx * vx + vy * vy};
+    const double k0 = sx * wy - sy * wx, k1 = sx * ry - sy * rx;
+    q[i][2] = {k1 * k1 / ss, 2.0 * k0 * k1 / ss, k0 * k0 / ss};
+    // Ends of the three pieces: projection parameter 0 and 1.
+    const double u0 = (wx * sx + wy * sy) / ss, u1 = (rx * sx + ry * sy) / ss;
+    if (u1 != 0.0) {
+      for (double t : {-u0 / u1, (1.0 - u0) / u1})
+        if (t >= 0.0 && t <= 1.0) cand.push_back(t);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (const Quad& qi : q[i])
+        for (const Quad& qj : q[j])
+          pushRoots(qi.a - qj.a, qi.b - qj.b, qi.c - qj.c, &cand);
+  double m = kInf;
+  for (double t : cand)
+    m = std::min(m, signedForbidden(P, ax + t * rx, ay + t * ry));
+  return m;
+}
+
+// Quick upper bound of min_t signedForbidden: the segment's ends and the
+// middles of the pieces into which the polygon's edges cut it.
+inline double quickSegmentMinSigned(const PolyData& P, double ax, double ay,
+                                    double bx, double by) {
+  const std::size_t n = polySize(P);
+  const double rx = bx - ax, ry = by - ay;
+  std::vector<double> ts{0.0, 1.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (i + 1) % n;
+    const double sx = P.x[k] - P.x[i], sy = P.y[k] - P.y[i];
+    const double den = rx * sy - ry * sx;
+    const double wx = P.x[i] - ax, wy = P.y[i] - ay;
+    if (den != 0.0) {
+      const double t = (wx * sy - wy * sx) / den, u = (wx * ry - wy * rx) / den;
+      if (u >= -1e-9 && u <= 1.0 + 1e-9 && t > 0.0 && t < 1.0) ts.push_back(t);
+    }
+    const double rr = rx * rx + ry * ry;
+    if (rr > 0.0) {  // the vertex's projection: splits near-tangent passes too
+      const double t = (wx * rx + wy * ry) / rr;
+      if (t > 0.0 && t < 1.0) ts.push_back(t);
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  double m = std::min(signedForbidden(P, ax, ay), signedForbidden(P, bx, by));
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    if (!(ts[k + 1] > ts[k])) continue;
+    const double t = 0.5 * (ts[k] + ts[k + 1]);
+    m = std::min(m, signedForbidden(P, ax + t * rx, ay + t * ry));
+  }
+  return m;
+}
+
+// Margin of the link axis [a, b] inflated by delta against a polygon or fence:
+//   M = min over axis points p of signedForbidden(p) - delta,
+// which is dist(axis, forbidden region) - delta where the axis stays out of
+// the open forbidden region, and minus (depth + delta) where it enters it.
+// M < 0 iff the link collides (for delta = 0: iff the axis meets the open
+// forbidden region), and M is 1-Lipschitz in the Hausdorff distance of axes,
+// like the circle margin.  Exact (up to rounding) whenever the result is
+// >= quick_below; below it the value may be a quick estimate that is still
+// >= the exact M (a point of the axis that deep exists).
+inline double polygonLinkMargin(const PolyData& P, double ax, double ay,
+                                double bx, double by, double delta,
+                                double quick_below) {
+  const double dB = segmentBoundaryDist(P, ax, ay, bx, by);
+  if (dB > 0.0) {
+    // The axis misses the boundary, so it lies wholly on one side.
+    const double ha = signedForbidden(P, ax, ay);
+    if (ha > 0.0) return dB - delta;
+    const double u =
+        std::min(std::min(ha, signedForbidden(P, bx, by)),
+                 signedForbidden(P, 0.5 * (ax + bx), 0.5 * (ay + by))) -
+        delta;
+    if (u < quick_below) return u;
+    return exactSegmentMinSigned(P, ax, ay, bx, by) - delta;
+  }
+  const double u = std::min(0.0, quickSegmentMinSigned(P, ax, ay, bx, by)) - delta;
+  if (u < quick_below) return u;
+  return std::min(0.0, exactSegmentMinSigned(P, ax, ay, bx, by)) - delta;
+}
+
+// Obstacles with the per-link inflations precomputed, and the list of
 // (obstacle, link) "pairs" that can collide at all.  Pair p refers to
-// obstacle p/2 and link (p%2)+1.
+// obstacle p/2 and link (p%2)+1; obstacles 0 .. ncircles-1 are the circles,
+// the rest the polygons (obstacles and fences).
 struct Scene {
   std::vector<double> x, y;
   std::vector<double> rho1, rho2;  // R + r_k + clearance
+  std::vector<PolyData> polys;
+  double delta1 = 0, delta2 = 0;   // r_k + clearance
+  // Polygon margins below this may be quick (non-exact) estimates; it is
+  // below -tol wherever a classifier uses the scene (see polygonLinkMargin).
+  double quick_below = -1e-7;
   std::vector<std::uint32_t> live_pairs;
+  std::size_t obstacleCount() const { return x.size() + polys.size(); }
 };
 
-inline Scene makeScene(const RefRobot& robot,
-                       const std::vector<RefCircle>& circles,
-                       double clearance) {
+inline PolyData makePolyData(const RefPolygon& poly) {
+  PolyData P;
+  P.sigma = poly.keep_in ? -1.0 : 1.0;
+  for (const auto& v : poly.vertices) {
+    P.x.push_back(v[0]);
+    P.y.push_back(v[1]);
+  }
+  const std::size_t n = P.x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    P.cx += P.x[i] / static_cast<double>(n);
+    P.cy += P.y[i] / static_cast<double>(n);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    P.rad = std::max(P.rad, std::hypot(P.x[i] - P.cx, P.y[i] - P.cy));
+  // The polygon lies in its vertices' convex hull, inside this disc; the
+  // slack covers the rounding of the norms.
+  P.rad = P.rad * (1.0 + 1e-12) + 1e-12;
+  return P;
+}
+
+// The quick-estimate threshold for a classifier run with tolerance tol.
+inline double quickBelow(double tol) { return std::min(-1e-7, -2.0 * tol); }
+
+inline Scene makeScene(const RefRobot& robot, const RefWorld& world,
+                       double clearance, double quick_below = -1e-7) {
   Scene s;
+  const std::vector<RefCircle>& circles = world.circles;
   const std::size_t n = circles.size();
   s.x.resize(n);
   s.y.resize(n);
   s.rho1.resize(n);
   s.rho2.resize(n);
+  s.delta1 = robot.r1 + clearance;
+  s.delta2 = robot.r2 + clearance;
+  s.quick_below = quick_below;
   for (std::size_t j = 0; j < n; ++j) {
     s.x[j] = circles[j].x;
     s.y[j] = circles[j].y;
@@ -227,14 +523,39 @@ inline Scene makeScene(const RefRobot& robot,
     if (cn - (robot.l1 + robot.l2) - s.rho2[j] <= 0.0)
       s.live_pairs.push_back(static_cast<std::uint32_t>(2 * j + 1));
   }
+  for (std::size_t k = 0; k < world.polygons.size(); ++k) {
+    s.polys.push_back(makePolyData(world.polygons[k]));
+    const PolyData& P = s.polys.back();
+    const std::size_t j = n + k;
+    // Same culling with the enclosing disc; a fence can block anywhere.
+    const double cn = std::hypot(P.cx, P.cy);
+    const bool fence = P.sigma < 0;
+    if (fence || cn - robot.l1 - P.rad - s.delta1 <= 0.0)
+      s.live_pairs.push_back(static_cast<std::uint32_t>(2 * j));
+    if (fence || cn - (robot.l1 + robot.l2) - P.rad - s.delta2 <= 0.0)
+      s.live_pairs.push_back(static_cast<std::uint32_t>(2 * j + 1));
+  }
   return s;
+}
+
+inline Scene makeScene(const RefRobot& robot,
+                       const std::vector<RefCircle>& circles,
+                       double clearance) {
+  return makeScene(robot, RefWorld{circles, {}}, clearance);
 }
 
 inline double pairMargin(const Scene& s, const ArmPose& p, std::uint32_t pair) {
   const std::size_t j = pair >> 1;
-  if ((pair & 1u) == 0u)
-    return distPointSegment(s.x[j], s.y[j], 0.0, 0.0, p.ex, p.ey) - s.rho1[j];
-  return distPointSegment(s.x[j], s.y[j], p.ex, p.ey, p.tx, p.ty) - s.rho2[j];
+  const bool link2 = (pair & 1u) != 0u;
+  if (j < s.x.size()) {
+    if (!link2)
+      return distPointSegment(s.x[j], s.y[j], 0.0, 0.0, p.ex, p.ey) - s.rho1[j];
+    return distPointSegment(s.x[j], s.y[j], p.ex, p.ey, p.tx, p.ty) - s.rho2[j];
+  }
+  const PolyData& P = s.polys[j - s.x.size()];
+  if (!link2)
+    return polygonLinkMargin(P, 0.0, 0.0, p.ex, p.ey, s.delta1, s.quick_below);
+  return polygonLinkMargin(P, p.ex, p.ey, p.tx, p.ty, s.delta2, s.quick_below);
 }
 
 // Full margin (all obstacles, not just live pairs: culled pairs are >= 0 and
@@ -242,7 +563,7 @@ inline double pairMargin(const Scene& s, const ArmPose& p, std::uint32_t pair) {
 // minimum).
 inline double fullMargin(const Scene& s, const ArmPose& p) {
   double m = kInf;
-  const std::uint32_t npairs = static_cast<std::uint32_t>(2 * s.x.size());
+  const std::uint32_t npairs = static_cast<std::uint32_t>(2 * s.obstacleCount());
   for (std::uint32_t q = 0; q < npairs; ++q) m = std::min(m, pairMargin(s, p, q));
   return m;
 }
@@ -485,10 +806,18 @@ inline RefSegmentCheck checkSegment(const RefRobot& robot, const Scene& scene,
 
 // min over obstacles and links of dist(centre, link) - (R + r_k + clearance);
 // +inf without obstacles.  Negative = collision.
+//
+// With polygons the margin of a link is min over its axis points p of the
+// signed distance of p from the forbidden region (negative inside the open
+// forbidden region) minus r_k + clearance: dist(axis, region) - r_k - clr
+// while the axis stays out of the region's open part, minus the depth of
+// penetration otherwise.  Exact (up to rounding) whenever the result is >=
+// -1e-7; a deeper collision may be reported by any value between the exact
+// one and -1e-7 (a configuration that deep in collision exists either way).
 inline double refMargin(const RefRobot& robot,
-                        const std::vector<RefCircle>& circles,
+                        const RefWorld& world,
                         double clearance, double q1, double q2) {
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance);
   return detail::fullMargin(scene, detail::armPose(robot, q1, q2));
 }
 
@@ -502,20 +831,20 @@ inline double refMargin(const RefRobot& robot,
 // Witnesses with margin in [-tol, 0) are deliberately not trusted: the
 // library may round them to >= 0.  Such cells end up kAmbiguous.
 inline RefCellResult refCellConservativeDetailed(
-    const RefRobot& robot, const std::vector<RefCircle>& circles,
+    const RefRobot& robot, const RefWorld& world,
     double clearance, double q1a, double q1b, double q2a, double q2b,
     double tol = 1e-9, std::size_t max_evaluations = detail::kCellWorkCap) {
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance, detail::quickBelow(tol));
   detail::CellWorkspace ws;
   return detail::classifyCellConservative(robot, scene, q1a, q1b, q2a, q2b, tol,
                                           max_evaluations, ws);
 }
 
 inline RefVerdict refCellConservative(const RefRobot& robot,
-                                      const std::vector<RefCircle>& circles,
+                                      const RefWorld& world,
                                       double clearance, double q1a, double q1b,
                                       double q2a, double q2b, double tol = 1e-9) {
-  return refCellConservativeDetailed(robot, circles, clearance, q1a, q1b, q2a,
+  return refCellConservativeDetailed(robot, world, clearance, q1a, q1b, q2a,
                                      q2b, tol)
       .verdict;
 }
@@ -523,10 +852,10 @@ inline RefVerdict refCellConservative(const RefRobot& robot,
 // Centre-mode classification: sign of the margin at the box centre;
 // kAmbiguous when |margin| < tol.
 inline RefVerdict refCellCenter(const RefRobot& robot,
-                                const std::vector<RefCircle>& circles,
+                                const RefWorld& world,
                                 double clearance, double q1a, double q1b,
                                 double q2a, double q2b, double tol = 1e-9) {
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance, detail::quickBelow(tol));
   return detail::classifyCellCenter(robot, scene, 0.5 * (q1a + q1b),
                                     0.5 * (q2a + q2b), tol);
 }
@@ -551,11 +880,11 @@ inline RefGridDims refGridDims(const RefRobot& robot, double s1, double s2) {
 // Whole C-space grid, indexed by id-1.  Cell bounds are computed as lo +
 // index*step (not accumulated) to match the problem statement's definition.
 inline std::vector<RefVerdict> refCSpace(const RefRobot& robot,
-                                         const std::vector<RefCircle>& circles,
+                                         const RefWorld& world,
                                          double clearance, double s1, double s2,
                                          bool conservative, double tol = 1e-9) {
   const RefGridDims dims = refGridDims(robot, s1, s2);
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance, detail::quickBelow(tol));
   detail::CellWorkspace ws;
   std::vector<RefVerdict> out(static_cast<std::size_t>(dims.n1) * dims.n2);
   for (int row = 0; row < dims.n2; ++row) {
@@ -579,13 +908,13 @@ inline std::vector<RefVerdict> refCSpace(const RefRobot& robot,
 // Certified continuous check of the straight joint-space segment
 // q(t) = qa + t (qb - qa), t in [0,1].  See RefSegmentCheck for semantics.
 inline RefSegmentCheck refCheckSegment(const RefRobot& robot,
-                                       const std::vector<RefCircle>& circles,
+                                       const RefWorld& world,
                                        double clearance, double qa1, double qa2,
                                        double qb1, double qb2,
                                        double tol = 1e-9,
                                        std::size_t max_evaluations =
                                            detail::kSegmentWorkCap) {
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance, detail::quickBelow(tol));
   return detail::checkSegment(robot, scene, qa1, qa2, qb1, qb2, tol,
                               max_evaluations);
 }
@@ -596,7 +925,7 @@ inline RefSegmentCheck refCheckSegment(const RefRobot& robot,
 // waypoints stay in the (convex) limit box, so limits are checked at the
 // waypoints only.  On failure `why` (if given) explains the first problem.
 inline bool refPathCollisionFree(const RefRobot& robot,
-                                 const std::vector<RefCircle>& circles,
+                                 const RefWorld& world,
                                  double clearance,
                                  const std::vector<std::array<double, 2>>& path,
                                  double tol, std::string* why) {
@@ -622,7 +951,7 @@ inline bool refPathCollisionFree(const RefRobot& robot,
       return fail(os.str());
     }
   }
-  const detail::Scene scene = detail::makeScene(robot, circles, clearance);
+  const detail::Scene scene = detail::makeScene(robot, world, clearance, detail::quickBelow(tol));
   const std::size_t nseg = path.size() == 1 ? 1 : path.size() - 1;
   for (std::size_t i = 0; i < nseg; ++i) {
     const auto& a = path[i];
@@ -743,11 +1072,11 @@ inline RefDijkstraResult refDijkstra(int n1, int n2, double s1, double s2,
 // move_ok predicate for centre mode: the straight joint-space segment between
 // the two cell centres must be certified collision-free by refCheckSegment.
 inline std::function<bool(int, int)> refCenterSegmentMoveOk(
-    const RefRobot& robot, const std::vector<RefCircle>& circles,
+    const RefRobot& robot, const RefWorld& world,
     double clearance, double s1, double s2, double tol = 1e-9) {
   const RefGridDims dims = refGridDims(robot, s1, s2);
   auto scene = std::make_shared<detail::Scene>(
-      detail::makeScene(robot, circles, clearance));
+      detail::makeScene(robot, world, clearance, detail::quickBelow(tol)));
   return [robot, scene, dims, s1, s2, tol](int from_id, int to_id) {
     auto centre = [&](int id, double* q1, double* q2) {
       const int idx = id - 1;
@@ -761,6 +1090,99 @@ inline std::function<bool(int, int)> refCenterSegmentMoveOk(
                                 detail::kSegmentWorkCap)
         .collision_free;
   };
+}
+
+// ---------------------------------------------------------------------------
+// Circle-only forms (the original API): a world of circles.
+// ---------------------------------------------------------------------------
+inline double refMargin(const RefRobot& robot, const std::vector<RefCircle>& circles,
+                        double clearance, double q1, double q2) {
+  return refMargin(robot, RefWorld{circles, {}}, clearance, q1, q2);
+}
+inline RefCellResult refCellConservativeDetailed(
+    const RefRobot& robot, const std::vector<RefCircle>& circles, double clearance,
+    double q1a, double q1b, double q2a, double q2b, double tol = 1e-9,
+    std::size_t max_evaluations = detail::kCellWorkCap) {
+  return refCellConservativeDetailed(robot, RefWorld{circles, {}}, clearance, q1a,
+                                     q1b, q2a, q2b, tol, max_evaluations);
+}
+inline RefVerdict refCellConservative(const RefRobot& robot,
+                                      const std::vector<RefCircle>& circles,
+                                      double clearance, double q1a, double q1b,
+                                      double q2a, double q2b, double tol = 1e-9) {
+  return refCellConservative(robot, RefWorld{circles, {}}, clearance, q1a, q1b,
+                             q2a, q2b, tol);
+}
+inline RefVerdict refCellCenter(const RefRobot& robot,
+                                const std::vector<RefCircle>& circles,
+                                double clearance, double q1a, double q1b,
+                                double q2a, double q2b, double tol = 1e-9) {
+  return refCellCenter(robot, RefWorld{circles, {}}, clearance, q1a, q1b, q2a,
+                       q2b, tol);
+}
+inline std::vector<RefVerdict> refCSpace(const RefRobot& robot,
+                                         const std::vector<RefCircle>& circles,
+                                         double clearance, double s1, double s2,
+                                         bool conservative, double tol = 1e-9) {
+  return refCSpace(robot, RefWorld{circles, {}}, clearance, s1, s2, conservative,
+                   tol);
+}
+inline RefSegmentCheck refCheckSegment(const RefRobot& robot,
+                                       const std::vector<RefCircle>& circles,
+                                       double clearance, double qa1, double qa2,
+                                       double qb1, double qb2, double tol = 1e-9,
+                                       std::size_t max_evaluations =
+                                           detail::kSegmentWorkCap) {
+  return refCheckSegment(robot, RefWorld{circles, {}}, clearance, qa1, qa2, qb1,
+                         qb2, tol, max_evaluations);
+}
+inline bool refPathCollisionFree(const RefRobot& robot,
+                                 const std::vector<RefCircle>& circles,
+                                 double clearance,
+                                 const std::vector<std::array<double, 2>>& path,
+                                 double tol, std::string* why) {
+  return refPathCollisionFree(robot, RefWorld{circles, {}}, clearance, path, tol,
+                              why);
+}
+inline std::function<bool(int, int)> refCenterSegmentMoveOk(
+    const RefRobot& robot, const std::vector<RefCircle>& circles,
+    double clearance, double s1, double s2, double tol = 1e-9) {
+  return refCenterSegmentMoveOk(robot, RefWorld{circles, {}}, clearance, s1, s2,
+                                tol);
+}
+
+// ---------------------------------------------------------------------------
+// Planar polygon geometry, for tests of its own.
+// ---------------------------------------------------------------------------
+
+// Is p in the polygon region (interior or boundary)?
+inline bool refPointInPolygon(const RefPolygon& poly, double px, double py) {
+  const detail::PolyData P = detail::makePolyData(poly);
+  return detail::pointBoundaryDist(P, px, py) == 0.0 ||
+         detail::windingNumber(P, px, py) != 0;
+}
+
+// Distance from the segment [a, b] to the polygon region (interior and
+// boundary): 0 when they meet.  The fence flag is ignored.
+inline double refSegmentPolygonDistance(const RefPolygon& poly, double ax,
+                                        double ay, double bx, double by) {
+  RefPolygon obstacle = poly;
+  obstacle.keep_in = false;
+  const detail::PolyData P = detail::makePolyData(obstacle);
+  const double d = detail::segmentBoundaryDist(P, ax, ay, bx, by);
+  if (d > 0.0 && detail::windingNumber(P, ax, ay) != 0) return 0.0;  // inside
+  return d;
+}
+
+// Exact signed clearance of the segment [a, b] from the polygon's forbidden
+// region (the region itself for an obstacle, its outside for a fence):
+// min over segment points of their signed distance from the forbidden
+// region, negative inside its open part.  A link with axis [a, b] and
+// inflation delta (radius + clearance) collides iff this minus delta is < 0.
+inline double refSegmentPolygonSigned(const RefPolygon& poly, double ax,
+                                      double ay, double bx, double by) {
+  const detail::PolyData P = detail::makePolyData(poly);
+  return detail::polygonLinkMargin(P, ax, ay, bx, by, 0.0, -detail::kInf);
 }
 
 }  // namespace scara_planner_ref

@@ -81,7 +81,7 @@ TEST(RefMargin, CircleCentredOnTip) {
 
 TEST(RefMargin, NoObstaclesIsInfinite) {
   const RefRobot robot = makeRobot(1, 1, 0, 0, -kPi, kPi, -kPi, kPi);
-  EXPECT_EQ(ref::refMargin(robot, {}, 0.1, 0.3, 0.2),
+  EXPECT_EQ(ref::refMargin(robot, std::vector<RefCircle>{}, 0.1, 0.3, 0.2),
             std::numeric_limits<double>::infinity());
 }
 
