@@ -1,10 +1,13 @@
-// libFuzzer target: bytes -> robot, grid, options, obstacles and a sequence of add / remove /
-// move / setObstacles / plan calls on the Planner facade, dynamic or fixed-capacity. Invariants
+// libFuzzer target: bytes -> robot, grid, options, obstacles (circles, polygons, boxes and
+// keep-in fences, valid or not) and a sequence of add / remove / move / setObstacles / plan
+// calls on the Planner facade, dynamic or fixed-capacity (the fixed one holds polygons of at
+// most kFixedVertices vertices). Invariants
 // (any violation aborts, so libFuzzer reports it as a crash):
 //  * no crash, no sanitizer report, no core assertion (asserts are on in this build);
 //  * every status is a real Status and one that the called function documents;
 //  * obstacle bookkeeping: obstacleCount() follows the successful adds and removes, stale
-//    handles are refused with kInvalidArgument;
+//    handles are refused with kInvalidArgument; a shape is refused exactly when it does not fit
+//    the vertex capacity (kCapacityExceeded) or shapeError() names a fault (kInvalidObstacle);
 //  * a kOk plan starts exactly at the start and ends exactly at the goal, every waypoint is
 //    finite and within the limits, the cells form an 8-connected chain of free cells, and no
 //    waypoint or segment collides according to the independent reference
@@ -35,6 +38,7 @@ namespace ref = scara_planner_ref;
 constexpr std::size_t kMaxFuzzCells = 1u << 15;   // bigger grids only slow the fuzzer
 constexpr std::size_t kFixedCells = 4096;
 constexpr std::size_t kFixedObstacles = 6;
+constexpr std::size_t kFixedVertices = 8;
 constexpr int kMaxOps = 24;
 
 /// FUZZ_PLANNER_VERBOSE=1 prints every decoded call (to turn a crash into a regression test).
@@ -72,7 +76,7 @@ double pick(FuzzedDataProvider& p, double lo, double hi) {
 #if SCARA_FUZZ_WITH_REFERENCE
 struct Model {
   ref::RefRobot robot;
-  std::vector<ref::RefCircle> circles;  // active circles, in no particular order
+  ref::RefWorld world;  // active shapes, in no particular order
   double clearance = 0.0;
 };
 #endif
@@ -85,7 +89,7 @@ struct Harness {
   bool has_stop = false;
   std::size_t budget = 0;
   std::vector<ObstacleId> ids;  // handles believed live
-  std::vector<CircleObstacle> circles;  // parallel to ids
+  std::vector<Shape> shapes;    // parallel to ids
 
 #if SCARA_FUZZ_WITH_REFERENCE
   Model model() const {
@@ -93,7 +97,16 @@ struct Harness {
     const Robot& r = planner.config().robot;
     m.robot = ref::RefRobot{r.link_length[0], r.link_length[1], r.link_radius[0], r.link_radius[1],
                             r.limits[0].lower, r.limits[0].upper, r.limits[1].lower, r.limits[1].upper};
-    for (const CircleObstacle& c : circles) m.circles.push_back(ref::RefCircle{c.x, c.y, c.radius});
+    for (const Shape& s : shapes) {
+      if (s.kind == ShapeKind::kCircle) {
+        m.world.circles.push_back(ref::RefCircle{s.circle.x, s.circle.y, s.circle.radius});
+        continue;
+      }
+      ref::RefPolygon poly;
+      poly.keep_in = s.keepIn();
+      for (std::size_t i = 0; i < s.vertex_count; ++i) poly.vertices.push_back({s.vertices[i].x(), s.vertices[i].y()});
+      m.world.polygons.push_back(poly);
+    }
     m.clearance = planner.config().cspace.clearance;
     return m;
   }
@@ -106,6 +119,60 @@ CircleObstacle makeCircle(FuzzedDataProvider& p, double reach) {
   c.y = pick(p, -1.5 * reach, 1.5 * reach);
   c.radius = pick(p, 0.0, 0.6 * reach);
   return c;
+}
+
+/// A circle, a polygon (star-shaped about a centre, or raw vertices), a box or a keep-in fence;
+/// often valid, sometimes not (too few or too many vertices, crossing edges, repeats, NaN).
+Shape makeShape(FuzzedDataProvider& p, double reach) {
+  const std::uint8_t kind = p.ConsumeIntegral<std::uint8_t>();
+  Shape s;
+  if (kind < 80) {
+    s = Shape::makeCircle(makeCircle(p, reach));
+  } else if (kind < 200) {
+    const bool fence = kind >= 170;
+    const std::size_t n = p.ConsumeIntegral<std::uint8_t>() < 240 ? p.ConsumeIntegralInRange<std::size_t>(3, 12)
+                                                                  : p.ConsumeIntegralInRange<std::size_t>(0, 70);
+    std::vector<Point2> v(n);
+    if (p.ConsumeIntegral<std::uint8_t>() < 200) {
+      // Star-shaped: increasing angles, radii from the bytes.
+      const double cx = fence ? pick(p, -0.3 * reach, 0.3 * reach) : pick(p, -1.3 * reach, 1.3 * reach);
+      const double cy = fence ? pick(p, -0.3 * reach, 0.3 * reach) : pick(p, -1.3 * reach, 1.3 * reach);
+      const double r_max = fence ? 1.5 * reach : 0.5 * reach;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double a = kTwoPi * (static_cast<double>(i) + p.ConsumeFloatingPointInRange<double>(0.05, 0.95)) /
+                         static_cast<double>(n);
+        const double r = p.ConsumeFloatingPointInRange<double>(0.1, 1.0) * r_max;
+        v[i] = Point2(cx + r * std::cos(a), cy + r * std::sin(a));
+      }
+    } else {
+      for (Point2& q : v) q = Point2(pick(p, -1.5 * reach, 1.5 * reach), pick(p, -1.5 * reach, 1.5 * reach));
+    }
+    if (n >= 2 && p.ConsumeIntegral<std::uint8_t>() < 8) v[n - 1] = v[0];  // last == first
+    s = fence ? Shape::makeKeepIn(v.data(), n) : Shape::makePolygon(v.data(), n);
+  } else {
+    s = Shape::makeBox(pick(p, -1.3 * reach, 1.3 * reach), pick(p, -1.3 * reach, 1.3 * reach), pick(p, 0.0, 0.6 * reach),
+                       pick(p, 0.0, 0.6 * reach), pick(p, -kPi, kPi));
+  }
+  if (p.ConsumeIntegral<std::uint8_t>() < 8) s.height = pick(p, 0.0, 1.0);
+  return s;
+}
+
+/// What add() must return for a shape on a map of `cap` vertices per slot with `live` of at
+/// most `max_obstacles` slots in use.
+Status expectedAdd(const Shape& s, std::size_t cap, std::size_t live, std::size_t max_obstacles) {
+  if (s.isPolygon() && s.vertex_count > cap) return Status::kCapacityExceeded;
+  if (shapeError(s) != ShapeError::kNone) return Status::kInvalidObstacle;
+  if (live >= max_obstacles) return Status::kCapacityExceeded;
+  return Status::kOk;
+}
+
+void printShape(const char* what, const Shape& s) {
+  if (!kVerbose) return;
+  std::fprintf(stderr, "%s %s", what, toString(s.kind));
+  if (s.kind == ShapeKind::kCircle) std::fprintf(stderr, " {%.17g, %.17g, %.17g}", s.circle.x, s.circle.y, s.circle.radius);
+  for (std::size_t i = 0; i < s.vertex_count && i < s.vertices.size(); ++i)
+    std::fprintf(stderr, " (%.17g, %.17g)", s.vertices[i].x(), s.vertices[i].y());
+  std::fprintf(stderr, " n=%zu height=%.17g error=%s", s.vertex_count, s.height, toString(shapeError(s)));
 }
 
 JointVector makeConfig(FuzzedDataProvider& p, const PlannerConfig& cfg, const GridGeometry& grid,
@@ -155,7 +222,7 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
       const JointVector& q = st == Status::kStartInCollision ? start : goal;
 #if SCARA_FUZZ_WITH_REFERENCE
       const Model m = h.model();
-      FUZZ_CHECK(ref::refMargin(m.robot, m.circles, m.clearance, q.x(), q.y()) < 1e-9);
+      FUZZ_CHECK(ref::refMargin(m.robot, m.world, m.clearance, q.x(), q.y()) < 1e-9);
 #else
       FUZZ_CHECK(!h.planner.obstacles().configurationFree(q));
 #endif
@@ -196,15 +263,17 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
 #if SCARA_FUZZ_WITH_REFERENCE
   const Model m = h.model();
   for (std::size_t i = 0; i < w.size(); ++i)
-    FUZZ_CHECK(ref::refMargin(m.robot, m.circles, m.clearance, w[i].x(), w[i].y()) >= -1e-9);
+    FUZZ_CHECK(ref::refMargin(m.robot, m.world, m.clearance, w[i].x(), w[i].y()) >= -1e-9);
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    const ref::RefSegmentCheck c = ref::refCheckSegment(m.robot, m.circles, m.clearance, w[i].x(), w[i].y(),
+    const ref::RefSegmentCheck c = ref::refCheckSegment(m.robot, m.world, m.clearance, w[i].x(), w[i].y(),
                                                         w[i + 1].x(), w[i + 1].y(), 1e-9, 20000);
     FUZZ_CHECK(c.collision_free || c.work_cap_hit);
   }
 #else
   for (std::size_t i = 0; i < w.size(); ++i) FUZZ_CHECK(h.planner.obstacles().configurationFree(w[i]));
 #endif
+  // The core's own certified check agrees on every segment it returned.
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) FUZZ_CHECK(h.planner.obstacles().motionFree(w[i], w[i + 1]));
 }
 
 struct StopCounter {
@@ -275,6 +344,8 @@ void run(FuzzedDataProvider& p, bool fixed) {
     hooks.stop = StopPredicate{&StopCounter::fn, &stop};
   }
 
+  const std::size_t cap = P::ShapeType::kCapacity;
+  const std::size_t max_obstacles = fixed ? kFixedObstacles : kMaxObstacles;
   auto result = std::make_unique<typename P::Result>();
   const int ops = p.ConsumeIntegralInRange<int>(1, kMaxOps);
   for (int op = 0; op < ops && p.remaining_bytes() > 0; ++op) {
@@ -282,19 +353,18 @@ void run(FuzzedDataProvider& p, bool fixed) {
     auto& map = h->planner.obstacles();
     switch (what) {
       case 0: {  // add
-        const CircleObstacle c = makeCircle(p, reach);
+        const Shape c = makeShape(p, reach);
         ObstacleId id = kNoObstacle;
         const Status s = map.add(c, &id);
-        if (kVerbose) std::fprintf(stderr, "add {%.17g, %.17g, %.17g} -> %s id %u\n", c.x, c.y, c.radius, toKey(s), id);
+        printShape("add", c);
+        if (kVerbose) std::fprintf(stderr, " -> %s id %u\n", toKey(s), id);
         if (!h->configured) { FUZZ_CHECK(s == Status::kNotConfigured); break; }
-        FUZZ_CHECK(s == Status::kOk || s == Status::kInvalidObstacle || s == Status::kCapacityExceeded);
-        FUZZ_CHECK((s == Status::kInvalidObstacle) == (validate(c) != Status::kOk));
-        if (s == Status::kCapacityExceeded) FUZZ_CHECK(fixed && h->ids.size() >= kFixedObstacles);
+        FUZZ_CHECK(s == expectedAdd(c, cap, h->ids.size(), max_obstacles));
         if (s == Status::kOk) {
           FUZZ_CHECK(id != kNoObstacle);
           for (ObstacleId other : h->ids) FUZZ_CHECK(other != id);
           h->ids.push_back(id);
-          h->circles.push_back(c);
+          h->shapes.push_back(c);
         }
         break;
       }
@@ -318,43 +388,52 @@ void run(FuzzedDataProvider& p, bool fixed) {
           FUZZ_CHECK(s == (live ? Status::kOk : Status::kInvalidArgument));
           if (live) {
             h->ids.erase(h->ids.begin() + static_cast<std::ptrdiff_t>(at));
-            h->circles.erase(h->circles.begin() + static_cast<std::ptrdiff_t>(at));
+            h->shapes.erase(h->shapes.begin() + static_cast<std::ptrdiff_t>(at));
           }
         } else {
-          const CircleObstacle c = makeCircle(p, reach);
+          const Shape c = makeShape(p, reach);
           const Status s = map.move(id, c);
-          if (kVerbose) std::fprintf(stderr, "move %u {%.17g, %.17g, %.17g} -> %s\n", id, c.x, c.y, c.radius, toKey(s));
+          printShape("move", c);
+          if (kVerbose) std::fprintf(stderr, " id %u -> %s\n", id, toKey(s));
           if (!h->configured) { FUZZ_CHECK(s == Status::kNotConfigured); break; }
           if (!live) { FUZZ_CHECK(s == Status::kInvalidArgument); break; }
-          FUZZ_CHECK((s == Status::kOk) == (validate(c) == Status::kOk));
-          if (s == Status::kOk) h->circles[at] = c;
-          else FUZZ_CHECK(s == Status::kInvalidObstacle);
+          // A move keeps the slot: only the shape's own faults count.
+          FUZZ_CHECK(s == expectedAdd(c, cap, 0, 1));
+          if (s == Status::kOk) h->shapes[at] = c;
         }
         break;
       }
       case 3: {  // setObstacles
-        std::vector<CircleObstacle> cs2(p.ConsumeIntegralInRange<std::size_t>(0, 8));
-        for (CircleObstacle& c : cs2) c = makeCircle(p, reach);
+        std::vector<Shape> cs2(p.ConsumeIntegralInRange<std::size_t>(0, 8));
+        for (Shape& c : cs2) c = makeShape(p, reach);
         std::size_t bad = 12345;
         const Status s = h->planner.setObstacles(cs2.data(), cs2.size(), &bad);
         if (kVerbose) {
-          std::fprintf(stderr, "setObstacles");
-          for (const CircleObstacle& c : cs2) std::fprintf(stderr, " {%.17g, %.17g, %.17g}", c.x, c.y, c.radius);
-          std::fprintf(stderr, " -> %s\n", toKey(s));
+          for (const Shape& c : cs2) {
+            printShape("setObstacles", c);
+            std::fprintf(stderr, "\n");
+          }
+          std::fprintf(stderr, "setObstacles -> %s\n", toKey(s));
         }
         if (!h->configured) { FUZZ_CHECK(s == Status::kNotConfigured); break; }
         h->ids.clear();
-        h->circles.clear();
+        h->shapes.clear();
+        // The first shape add() would refuse names the failure; the map is then empty.
+        std::size_t first_bad = cs2.size();
+        Status expected = Status::kOk;
+        for (std::size_t i = 0; i < cs2.size() && first_bad == cs2.size(); ++i) {
+          expected = expectedAdd(cs2[i], cap, i, max_obstacles);
+          if (expected != Status::kOk) first_bad = i;
+        }
+        FUZZ_CHECK(s == expected);
         if (s == Status::kOk) {
           for (std::size_t i = 0; i < cs2.size(); ++i) {
             h->ids.push_back(static_cast<ObstacleId>(i));  // assign() refills slots 0..n-1
-            h->circles.push_back(cs2[i]);
+            h->shapes.push_back(cs2[i]);
           }
         } else {
-          FUZZ_CHECK(s == Status::kInvalidObstacle || s == Status::kCapacityExceeded);
-          FUZZ_CHECK(bad < cs2.size());
-          if (s == Status::kInvalidObstacle) FUZZ_CHECK(validate(cs2[bad]) != Status::kOk);
-          else FUZZ_CHECK(fixed && bad >= kFixedObstacles);
+          FUZZ_CHECK(bad == first_bad);
+          FUZZ_CHECK(h->planner.obstacles().obstacleCount() == 0);
         }
         break;
       }
@@ -381,7 +460,7 @@ void run(FuzzedDataProvider& p, bool fixed) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider p(data, size);
   if (p.ConsumeIntegral<std::uint8_t>() < 40)
-    run<Planner<kFixedCells, kFixedObstacles>>(p, true);
+    run<Planner<kFixedCells, kFixedObstacles, kFixedVertices>>(p, true);
   else
     run<Planner<>>(p, false);
   return 0;

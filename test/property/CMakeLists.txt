@@ -10,3 +10,7 @@ scara_add_gtest(edge_cases_test SOURCES edge_cases_test.cpp LIBS ${_scara_proper
 if(NOT TARGET scara_planner_tools)
   target_compile_definitions(edge_cases_test PRIVATE SCARA_EDGE_NO_TOOLS=1)
 endif()
+# Issue 17: polygons, boxes and the keep-in fence against the reference. Own main(): takes
+# --seed/--cases/--first (or SCARA_POLYGON_*), prints the seed.
+scara_add_gtest(polygon_property_test SOURCES polygon_property_test.cpp)
+scara_add_gtest(shape_input_test SOURCES shape_input_test.cpp)

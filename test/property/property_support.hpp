@@ -66,13 +66,13 @@ struct CSpaceAudit {
 
 /// Compares every cell of the map with the reference. Conservative mode: the closed cell;
 /// centre mode: the centre. `step` is the user's step (the reference builds its own cells).
+/// `world` is the reference's own description of the obstacles (polygons, fences, circles).
 template <typename Map>
-CSpaceAudit auditCSpace(const Map& map, const std::array<double, 2>& step, double ref_tol = kRefTol,
-                        double delta = kDelta) {
+CSpaceAudit auditCSpaceWorld(const Map& map, const std::array<double, 2>& step, const ref::RefWorld& world,
+                             double ref_tol = kRefTol, double delta = kDelta) {
   CSpaceAudit a;
   const sp::GridGeometry& grid = map.grid();
   const ref::RefRobot robot = toRef(map.robot());
-  const std::vector<ref::RefCircle> circles = toRef(circlesOf(map));
   const double clr = map.options().clearance;
   const bool conservative = map.options().mode == sp::CellMode::kConservative;
   const double s1 = step[0], s2 = step[1];
@@ -96,14 +96,14 @@ CSpaceAudit auditCSpace(const Map& map, const std::array<double, 2>& step, doubl
       const double q2a = robot.lo2 + row * s2, q2b = robot.lo2 + (row + 1) * s2;
       ref::RefCellResult r;
       if (conservative) {
-        r = ref::refCellConservativeDetailed(robot, circles, clr, q1a, q1b, q2a, q2b, ref_tol, kCellCap);
+        r = ref::refCellConservativeDetailed(robot, world, clr, q1a, q1b, q2a, q2b, ref_tol, kCellCap);
         if (r.work_cap_hit && !b && retries++ < kMaxRetries) {
-          r = ref::refCellConservativeDetailed(robot, circles, clr, q1a, q1b, q2a, q2b, std::max(ref_tol, kRetryTol),
+          r = ref::refCellConservativeDetailed(robot, world, clr, q1a, q1b, q2a, q2b, std::max(ref_tol, kRetryTol),
                                                kCellRetryCap);
         }
         if (r.work_cap_hit && !b) ++a.free_unverified;
       } else {
-        r.verdict = ref::refCellCenter(robot, circles, clr, q1a, q1b, q2a, q2b, ref_tol);
+        r.verdict = ref::refCellCenter(robot, world, clr, q1a, q1b, q2a, q2b, ref_tol);
       }
       ++a.cells;
       a.core_blocked[id0] = b;
@@ -111,18 +111,23 @@ CSpaceAudit auditCSpace(const Map& map, const std::array<double, 2>& step, doubl
       if (r.verdict == ref::RefVerdict::kAmbiguous) ++a.ambiguous;
       if (!b && r.verdict == ref::RefVerdict::kBlocked) {
         if (reported++ < 5) {
-          err << "FALSE FREE cell id " << id0 + 1 << " (col " << col << ", row " << row << ")";
-          if (conservative)
-            err << " witness q=(" << r.witness_q1 << ", " << r.witness_q2 << ") margin " << r.witness_margin;
+          err << "FALSE FREE cell id " << id0 + 1 << " (col " << col << ", row " << row << ", q1 in [" << q1a << ", "
+              << q1b << "], q2 in [" << q2a << ", " << q2b << "] rad)";
+          const double w1 = conservative ? r.witness_q1 : 0.5 * (q1a + q1b);
+          const double w2 = conservative ? r.witness_q2 : 0.5 * (q2a + q2b);
+          err << " reference witness q=(" << w1 << ", " << w2 << ") margin "
+              << ref::refMargin(robot, world, clr, w1, w2) << ", the core's margin there "
+              << map.minimumMargin(sp::JointVector(w1, w2));
           err << "\n";
         }
       } else if (b && r.verdict == ref::RefVerdict::kFree) {
         const ref::RefVerdict strict = conservative
-            ? ref::refCellConservative(robot, circles, clr + delta, q1a, q1b, q2a, q2b, ref_tol)
-            : ref::refCellCenter(robot, circles, clr + delta, q1a, q1b, q2a, q2b, ref_tol);
+            ? ref::refCellConservative(robot, world, clr + delta, q1a, q1b, q2a, q2b, ref_tol)
+            : ref::refCellCenter(robot, world, clr + delta, q1a, q1b, q2a, q2b, ref_tol);
         if (strict == ref::RefVerdict::kFree) {
           if (reported++ < 5)
-            err << "FALSE BLOCKED cell id " << id0 + 1 << " (col " << col << ", row " << row
+            err << "FALSE BLOCKED cell id " << id0 + 1 << " (col " << col << ", row " << row << ", q1 in [" << q1a
+                << ", " << q1b << "], q2 in [" << q2a << ", " << q2b << "] rad"
                 << "): free by more than " << delta << " m\n";
         } else {
           ++a.blocked_within_tol;
@@ -135,22 +140,28 @@ CSpaceAudit auditCSpace(const Map& map, const std::array<double, 2>& step, doubl
   return a;
 }
 
+/// The circles of the map, as the reference sees them.
+template <typename Map>
+CSpaceAudit auditCSpace(const Map& map, const std::array<double, 2>& step, double ref_tol = kRefTol,
+                        double delta = kDelta) {
+  return auditCSpaceWorld(map, step, ref::RefWorld{toRef(circlesOf(map)), {}}, ref_tol, delta);
+}
+
 /// A returned path: exactly from start to goal, every waypoint within the limits, every segment
 /// certified collision-free by the reference. A segment the reference can neither certify nor
 /// refute within its work cap (it grazes an obstacle within ~1e-8 m) is not a failure: it is
 /// counted in *uncertified (when given) after a dense search for a collision witness found
 /// none. Returns "" or the first problem.
 template <typename Points>
-std::string auditPath(const sp::Robot& robot, const std::vector<sp::CircleObstacle>& circles, double clearance,
-                      const Points& w, const sp::JointVector& start, const sp::JointVector& goal,
-                      long long* uncertified = nullptr, double ref_tol = kRefTol) {
+std::string auditPathWorld(const sp::Robot& robot, const ref::RefWorld& rc, double clearance, const Points& w,
+                           const sp::JointVector& start, const sp::JointVector& goal,
+                           long long* uncertified = nullptr, double ref_tol = kRefTol) {
   if (w.size() < 1) return "empty path";
   if (w[0] != start) return "path does not start exactly at the start";
   if (w[w.size() - 1] != goal) return "path does not end exactly at the goal";
   for (std::size_t i = 0; i < w.size(); ++i)
     if (!w[i].allFinite() || !robot.withinLimits(w[i])) return "waypoint " + std::to_string(i) + " outside the joint limits";
   const ref::RefRobot rr = toRef(robot);
-  const std::vector<ref::RefCircle> rc = toRef(circles);
   for (std::size_t i = 0; i + 1 < w.size() || (w.size() == 1 && i == 0); ++i) {
     const sp::JointVector a = w[i], b = w.size() == 1 ? w[0] : w[i + 1];
     const ref::RefSegmentCheck c = ref::refCheckSegment(rr, rc, clearance, a.x(), a.y(), b.x(), b.y(), ref_tol, 200000);
@@ -174,14 +185,20 @@ std::string auditPath(const sp::Robot& robot, const std::vector<sp::CircleObstac
   return "";
 }
 
+template <typename Points>
+std::string auditPath(const sp::Robot& robot, const std::vector<sp::CircleObstacle>& circles, double clearance,
+                      const Points& w, const sp::JointVector& start, const sp::JointVector& goal,
+                      long long* uncertified = nullptr, double ref_tol = kRefTol) {
+  return auditPathWorld(robot, ref::RefWorld{toRef(circles), {}}, clearance, w, start, goal, uncertified, ref_tol);
+}
+
 /// Centre-mode move checks on the reference's cell centres: lenient accepts a move unless the
 /// reference finds a collision witness (margin < -ref_tol); strict needs a certificate with
 /// clearance + delta.
-inline std::function<bool(int, int)> refCentreMoveCheck(const sp::Robot& robot, const std::vector<sp::CircleObstacle>& circles,
-                                                        double clearance, double s1, double s2, bool strict,
-                                                        double delta = kDelta, double ref_tol = kRefTol) {
+inline std::function<bool(int, int)> refCentreMoveCheckWorld(const sp::Robot& robot, const ref::RefWorld& rc,
+                                                             double clearance, double s1, double s2, bool strict,
+                                                             double delta = kDelta, double ref_tol = kRefTol) {
   const ref::RefRobot rr = toRef(robot);
-  const std::vector<ref::RefCircle> rc = toRef(circles);
   const ref::RefGridDims dims = ref::refGridDims(rr, s1, s2);
   const double clr = clearance + (strict ? delta : 0.0);
   return [rr, rc, dims, s1, s2, clr, strict, ref_tol](int from_id, int to_id) {
@@ -195,6 +212,12 @@ inline std::function<bool(int, int)> refCentreMoveCheck(const sp::Robot& robot, 
     const ref::RefSegmentCheck c = ref::refCheckSegment(rr, rc, clr, a1, a2, b1, b2, ref_tol, 200000);
     return strict ? c.collision_free : (c.collision_free || c.work_cap_hit);
   };
+}
+
+inline std::function<bool(int, int)> refCentreMoveCheck(const sp::Robot& robot, const std::vector<sp::CircleObstacle>& circles,
+                                                        double clearance, double s1, double s2, bool strict,
+                                                        double delta = kDelta, double ref_tol = kRefTol) {
+  return refCentreMoveCheckWorld(robot, ref::RefWorld{toRef(circles), {}}, clearance, s1, s2, strict, delta, ref_tol);
 }
 
 }  // namespace scara_property
