@@ -1,4 +1,5 @@
-# Two conveyors (long boxes at an angle) leave a narrow lane for the arm, links with radii.
+# Two conveyors (long boxes at an angle) either side of the arm; the goal reaches behind the lower
+# conveyor, which no motion of the links can get around within the joint limits: no_path.
 robot:
   link_lengths: [0.35, 0.25]
   link_radii: [0.02, 0.015]
