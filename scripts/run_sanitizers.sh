@@ -4,7 +4,8 @@
 #   SAN_BUILD_DIR  build directory (default build-asan in the source tree)
 #   SAN_JOBS       build and ctest parallelism (default 2)
 #   SAN_CTEST_ARGS extra ctest arguments (e.g. "-L core_test" or "-E property")
-# The property test runs 250 cases here unless SCARA_PROPERTY_CASES says otherwise.
+# The property test runs 250 cases here unless SCARA_PROPERTY_CASES says otherwise, the polygon
+# property test 12 (SCARA_POLYGON_CASES).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SAN_BUILD_DIR:-$here/build-asan}"
@@ -26,5 +27,6 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="report_objects=1"
 # The sanitized property test runs ~15x slower than Release: a smaller batch of the same kind.
 export SCARA_PROPERTY_CASES="${SCARA_PROPERTY_CASES:-250}"
+export SCARA_POLYGON_CASES="${SCARA_POLYGON_CASES:-12}"
 # shellcheck disable=SC2086
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 600 ${SAN_CTEST_ARGS:-}

@@ -4,7 +4,8 @@
 // cases and smaller joint windows) and scene: convex polygons, star-shaped and L-shaped
 // (non-convex) polygons, rotated boxes, circles, and in 40% of the cases a fence (a rectangle,
 // star or L around the base), some cases a fence alone. Checked for every case:
-//  1. C-space: an ObstacleMap<> filled by add() in a random order, cell for cell against the
+//  1. C-space: an ObstacleMap<> filled by add() in a random order (with decoys added and
+//     removed again, and shapes moved into place), cell for cell against the
 //     reference's rigorous subdivision (conservative) or centre test: no false free cell, no
 //     false blocked cell beyond the tolerance (see property_support.hpp); the Planner's map
 //     built by setObstacles() has the same cells;
@@ -145,14 +146,33 @@ std::string checkCase(const Case& k, std::uint64_t case_seed, Stats* st) {
   std::vector<std::size_t> order(shapes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[static_cast<std::size_t>(g.i(0, static_cast<int>(i) - 1))]);
+  // Decoys added and removed again, and some shapes first placed as another shape and moved,
+  // so that the cells are the product of the incremental code.
+  std::vector<sp::ObstacleId> decoys;
+  const double reach = k.cfg.robot.reach();
   for (std::size_t i : order) {
-    const sp::Status s = map.add(shapes[i]);
+    if (g.p(0.3)) {
+      sp::ObstacleId d;
+      if (map.add(g.obstacle(reach).core, &d) != sp::Status::kOk) return "decoy add failed";
+      decoys.push_back(d);
+    }
+    sp::Status s;
+    if (g.p(0.3)) {
+      sp::ObstacleId id;
+      if (map.add(g.obstacle(reach).core, &id) != sp::Status::kOk) return "add before move failed";
+      s = map.move(id, shapes[i]);
+    } else {
+      s = map.add(shapes[i]);
+    }
     if (s != sp::Status::kOk) {
-      err << "add of shape " << i << " (" << k.scene.shapes[i].kind << "): " << sp::toKey(s) << " (shape error "
-          << sp::toString(sp::shapeError(shapes[i])) << ")\n";
+      err << "add or move of shape " << i << " (" << k.scene.shapes[i].kind << "): " << sp::toKey(s)
+          << " (shape error " << sp::toString(sp::shapeError(shapes[i])) << ")\n";
       return err.str();
     }
   }
+  for (sp::ObstacleId d : decoys)
+    if (map.remove(d) != sp::Status::kOk) return "decoy remove failed";
+  if (map.obstacleCount() != shapes.size()) return "obstacle count";
   const auto t0 = std::chrono::steady_clock::now();
   const CSpaceAudit audit = auditCSpaceWorld(map, k.cfg.step, world);
   st->t_ref += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
