@@ -3,7 +3,9 @@
 // radii), clearance, cell mode, grid step (6, 3, 2, 1 or 0.5 deg; the finer steps on fewer
 // cases and smaller joint windows) and scene: convex polygons, star-shaped and L-shaped
 // (non-convex) polygons, rotated boxes, circles, and in 40% of the cases a fence (a rectangle,
-// star or L around the base), some cases a fence alone. Checked for every case:
+// star or L around the base), some cases a fence alone, and boundary cases (a box along a link
+// at a random configuration, touching it; a vertex on a link's axis; a polygon enclosing the
+// base; 64 vertices; a tiny box). Checked for every case:
 //  1. C-space: an ObstacleMap<> filled by add() in a random order (with decoys added and
 //     removed again, and shapes moved into place), cell for cell against the
 //     reference's rigorous subdivision (conservative) or centre test: no false free cell, no
@@ -84,7 +86,8 @@ Case makeCase(std::uint64_t seed, double step_deg) {
   const double reach = r.reach();
   const bool fence = g.p(0.4);
   const int n_obs = fence && g.p(0.25) ? 0 : g.i(1, 6);
-  for (int o = 0; o < n_obs; ++o) k.scene.shapes.push_back(g.obstacle(reach));
+  for (int o = 0; o < n_obs; ++o)
+    k.scene.shapes.push_back(g.p(0.15) ? g.special(r, k.cfg.cspace.clearance) : g.obstacle(reach));
   if (fence) k.scene.shapes.push_back(g.fence(reach));
   // Mostly collision-free endpoints.
   const ref::RefRobot rr = toRef(r);
@@ -335,7 +338,8 @@ TEST(PolygonProperty, RandomPolygonScenesAgreeWithReference) {
   for (const auto& kv : st.steps) std::printf(" %g x %d", kv.first, kv.second);
   std::printf("\n[ polygon ] shapes:");
   for (const auto& kv : st.kinds) std::printf(" %c=%d", kv.first, kv.second);
-  std::printf("  (c convex, s star, l L-shaped, b box, o circle, k fence)\n");
+  std::printf("  (c convex, s star, l L-shaped, b box, o circle, k fence, v vertex on a link, e enclosing the base, "
+              "g 64 vertices, t tiny box)\n");
   if (prm.cases >= 40) {  // the generator must reach paths and refusals alike
     EXPECT_GT(st.status["ok"], prm.cases / 10);
     EXPECT_GT(st.blocked, 0);

@@ -3,6 +3,8 @@
 // the same numbers (a box's corners are computed here, not taken from Shape::makeBox).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -14,7 +16,9 @@
 namespace scara_property {
 
 struct SceneShape {
-  char kind;  ///< c convex, s star, l L-shaped, b box, o circle, k fence
+  /// c convex, s star, l L-shaped, b box, o circle, k fence; boundary cases (special()):
+  /// v vertex on a link, e enclosing the base, g 64 vertices, t tiny box (a box along a link is b)
+  char kind;
   sp::Shape core;
   ref::RefPolygon poly;  ///< unused for circles
   ref::RefCircle circle{0, 0, 0};
@@ -154,6 +158,50 @@ class ShapeGen {
     if (x < 0.88) return box(cx, cy, size * u(0.2, 2.5), size * u(0.2, 1.5), u(-180.0, 180.0));
     return circle(cx, cy, size * u(0.2, 0.8));
   }
+  /// Boundary cases: a box lying along a link at a random configuration, its edge exactly
+  /// radius + clearance from the axis (touching there); a polygon with a vertex on a link's
+  /// axis (zero inflation: touching); a polygon enclosing the base; a 64-vertex star; a tiny
+  /// box.
+  SceneShape special(const sp::Robot& r, double clearance) {
+    const double reach = r.reach();
+    const sp::JointVector q(u(r.limits[0].lower, r.limits[0].upper), u(r.limits[1].lower, r.limits[1].upper));
+    const sp::ArmPose pose = sp::forwardKinematics(r, q);
+    const int link = i(0, 1);
+    const sp::Point2 a = link == 0 ? sp::Point2::Zero() : pose.elbow;
+    const sp::Point2 b = link == 0 ? pose.elbow : pose.tip;
+    const sp::Point2 dir = (b - a).normalized();
+    const sp::Point2 normal = (p(0.5) ? 1.0 : -1.0) * sp::Point2(-dir.y(), dir.x());
+    const sp::Point2 foot = a + u(0.2, 0.8) * (b - a);
+    const double x = u();
+    if (x < 0.35) {  // box along the link
+      const double w = u(0.02, 0.3) * reach, h = u(0.02, 0.2) * reach;
+      const sp::Point2 c = foot + (r.link_radius[link] + clearance + 0.5 * h) * normal;
+      return box(c.x(), c.y(), w, h, std::atan2(dir.y(), dir.x()) * 180.0 / sp::kPi);
+    }
+    if (x < 0.6) {  // a vertex on the axis, the rest on one side
+      const double size = u(0.03, 0.15) * reach;
+      const sp::Point2 c1 = foot + size * normal + 0.5 * size * dir, c2 = foot + size * normal - 0.5 * size * dir;
+      return fromVertices('v', {{foot.x(), foot.y()}, {c1.x(), c1.y()}, {c2.x(), c2.y()}}, p(0.5));
+    }
+    if (x < 0.75) {  // enclosing the base
+      SceneShape s = star(u(-0.02, 0.02) * reach, u(-0.02, 0.02) * reach, u(0.1, 0.4) * reach, 'e');
+      return s;
+    }
+    if (x < 0.9) {  // 64 vertices
+      std::vector<std::array<double, 2>> v;
+      const double d = u(0.3, 1.0) * reach, ang = u(0.0, sp::kTwoPi), size = u(0.05, 0.3) * reach;
+      for (double t : angles(64)) {
+        const double rr = size * u(0.6, 1.0);
+        v.push_back({d * std::cos(ang) + rr * std::cos(t), d * std::sin(ang) + rr * std::sin(t)});
+      }
+      return fromVertices('g', v, p(0.5));
+    }
+    const sp::Point2 c = foot + u(-0.01, 0.01) * reach * normal;  // tiny, near the axis
+    SceneShape s = box(c.x(), c.y(), u(1e-4, 1e-3) * reach, u(1e-4, 1e-3) * reach, u(-180.0, 180.0));
+    s.kind = 't';
+    return s;
+  }
+
   /// A fence about the base: a rectangle, a star or an L, usually holding the base (0, 0).
   SceneShape fence(double reach) {
     const double x = u();
