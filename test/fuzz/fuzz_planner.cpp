@@ -6,8 +6,9 @@
 //  * no crash, no sanitizer report, no core assertion (asserts are on in this build);
 //  * every status is a real Status and one that the called function documents;
 //  * obstacle bookkeeping: obstacleCount() follows the successful adds and removes, stale
-//    handles are refused with kInvalidArgument; a shape is refused exactly when it does not fit
-//    the vertex capacity (kCapacityExceeded) or shapeError() names a fault (kInvalidObstacle);
+//    handles are refused with kInvalidArgument; a shape is refused exactly when shapeError()
+//    names a fault (kInvalidObstacle) or a valid one does not fit the map's vertex capacity
+//    (kCapacityExceeded);
 //  * a kOk plan starts exactly at the start and ends exactly at the goal, every waypoint is
 //    finite and within the limits, the cells form an 8-connected chain of free cells, and no
 //    waypoint or segment collides according to the independent reference
@@ -160,8 +161,8 @@ Shape makeShape(FuzzedDataProvider& p, double reach) {
 /// What add() must return for a shape on a map of `cap` vertices per slot with `live` of at
 /// most `max_obstacles` slots in use.
 Status expectedAdd(const Shape& s, std::size_t cap, std::size_t live, std::size_t max_obstacles) {
-  if (s.isPolygon() && s.vertex_count > cap) return Status::kCapacityExceeded;
   if (shapeError(s) != ShapeError::kNone) return Status::kInvalidObstacle;
+  if (s.isPolygon() && s.vertex_count > cap) return Status::kCapacityExceeded;
   if (live >= max_obstacles) return Status::kCapacityExceeded;
   return Status::kOk;
 }

@@ -77,6 +77,8 @@ std::vector<BadCase> badCases() {
   c.push_back({"box of NaN yaw", sp::Shape::makeBox(0.3, 0.2, 0.1, 0.1, kNaN), sp::ShapeError::kNonFinite});
   c.push_back({"box of infinite width", sp::Shape::makeBox(0.3, 0.2, kInf, 0.1, 0.0), sp::ShapeError::kNonFinite});
   c.push_back({"box of NaN centre", sp::Shape::makeBox(kNaN, 0.2, 0.1, 0.1, 0.0), sp::ShapeError::kNonFinite});
+  c.push_back({"box of zero width", sp::Shape::makeBox(0.3, 0.2, 0.0, 0.1, 0.0), sp::ShapeError::kBadSize});
+  c.push_back({"box of negative height", sp::Shape::makeBox(0.3, 0.2, 0.1, -0.1, 0.2), sp::ShapeError::kBadSize});
   c.push_back({"box wider than 2e6", sp::Shape::makeBox(0.3, 0.2, 3e6, 0.1, 0.0), sp::ShapeError::kOutOfRange});
   sp::Shape neg = sp::Shape::makeBox(0.3, 0.2, 0.1, 0.1, 0.0);
   neg.height = -0.5;
@@ -133,17 +135,22 @@ TEST(ShapeInput, ValidShapesAtTheLimitsAreAccepted) {
   }
 }
 
-// Known disagreement with the documented reasons (reported to the lead, issue 17): an exactly
+TEST(ShapeInput, DegenerateBoxIsBadSize) {
+  // Zero or negative width or height: kBadSize, whatever the other values.
+  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, 0.0, 0.1, 0.0)), sp::ShapeError::kBadSize);
+  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, 0.1, 0.0, 0.0)), sp::ShapeError::kBadSize);
+  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, -0.1, 0.1, 0.4)), sp::ShapeError::kBadSize);
+  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, 0.1, -0.1, 0.0)), sp::ShapeError::kBadSize);
+  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, -1.0, -1.0, 0.0)), sp::ShapeError::kBadSize);
+}
+
+// Known disagreement with the documented reason (reported to the lead, issue 17): an exactly
 // collinear polygon is kSelfIntersecting (its edges fold back on each other) although
-// ShapeError::kZeroArea documents "all vertices on one line"; a box of zero or negative size is
-// kTooFewVertices although kBadSize documents "a box with a width or height that is not
-// positive". Both are refused (kInvalidObstacle, tested above via their statuses); enable once
-// the reasons are settled.
-TEST(ShapeInput, DISABLED_CollinearPolygonAndDegenerateBoxName) {
+// ShapeError::kZeroArea documents "all vertices on one line". It is refused either way
+// (kInvalidObstacle, tested below); enable once the reason is settled.
+TEST(ShapeInput, DISABLED_CollinearPolygonIsZeroArea) {
   EXPECT_EQ(sp::shapeError(poly({{0.3, 0.2}, {0.4, 0.2}, {0.5, 0.2}})), sp::ShapeError::kZeroArea);
   EXPECT_EQ(sp::shapeError(poly({{0.3, 0.2}, {0.4, 0.25}, {0.5, 0.3}, {0.6, 0.35}})), sp::ShapeError::kZeroArea);
-  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, 0.0, 0.1, 0.0)), sp::ShapeError::kBadSize);
-  EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, 0.1, -0.1, 0.0)), sp::ShapeError::kBadSize);
 }
 
 TEST(ShapeInput, CollinearPolygonsAndDegenerateBoxesAreRefused) {
@@ -168,7 +175,7 @@ TEST(ShapeInput, CollinearPolygonsAndDegenerateBoxesAreRefused) {
 
 TEST(ShapeInput, TooManyVertices) {
   // 65 vertices for the default capacity of 64: the shape keeps the count, validate() says
-  // kTooManyVertices, and a map (MaxVertices 64) refuses it as beyond its capacity.
+  // kTooManyVertices, and a map refuses it as an invalid shape.
   const std::vector<sp::Point2> v65 = regular(65);
   const sp::Shape s65 = sp::Shape::makePolygon(v65.data(), v65.size());
   std::size_t bad_vertex = 0;
@@ -177,7 +184,7 @@ TEST(ShapeInput, TooManyVertices) {
   EXPECT_EQ(sp::validate(s65), sp::Status::kInvalidObstacle);
   sp::ObstacleMap<> map;
   configure(&map);
-  EXPECT_EQ(map.add(s65), sp::Status::kCapacityExceeded);
+  EXPECT_EQ(map.add(s65), sp::Status::kInvalidObstacle);
   EXPECT_EQ(map.obstacleCount(), 0u);
   // A map of 8 vertices per slot: a valid 9-gon does not fit, an 8-gon does.
   sp::ObstacleMap<0, 0, 8> small;
@@ -188,10 +195,18 @@ TEST(ShapeInput, TooManyVertices) {
   EXPECT_EQ(small.obstacleCount(), 0u);
   EXPECT_EQ(small.add(sp::Shape::makePolygon(v8.data(), v8.size())), sp::Status::kOk);
   EXPECT_EQ(small.obstacleCount(), 1u);
-  // The small capacity's own shape type cannot hold a ninth vertex either.
+  // The small capacity's own shape type cannot hold a ninth vertex either: an invalid shape.
   const auto s9 = sp::BasicShape<8>::makePolygon(v9.data(), v9.size());
   EXPECT_EQ(sp::shapeError(s9), sp::ShapeError::kTooManyVertices);
-  EXPECT_EQ(small.add(s9), sp::Status::kCapacityExceeded);
+  EXPECT_EQ(small.add(s9), sp::Status::kInvalidObstacle);
+  // assign() on the small map: a valid 9-gon at index 1 is a capacity failure.
+  const std::vector<sp::Shape> list9 = {sp::Shape::makePolygon(v8.data(), v8.size()),
+                                        sp::Shape::makePolygon(v9.data(), v9.size())};
+  std::size_t bad = 99;
+  EXPECT_EQ(small.assign(list9.data(), list9.size(), &bad), sp::Status::kCapacityExceeded);
+  EXPECT_EQ(bad, 1u);
+  EXPECT_EQ(small.obstacleCount(), 0u);
+  EXPECT_EQ(small.blockedCount(), 0u);
 }
 
 TEST(ShapeInput, AssignWithABadShapeLeavesTheMapEmpty) {
@@ -218,12 +233,12 @@ TEST(ShapeInput, AssignWithABadShapeLeavesTheMapEmpty) {
     EXPECT_EQ(planner.obstacles().obstacleCount(), 0u);
     EXPECT_EQ(planner.obstacles().blockedCount(), 0u);
   }
-  // Capacity: a 65-gon at index 1.
+  // A 65-gon at index 1 (beyond the shape's own capacity: invalid).
   std::vector<sp::Shape> list = {poly(regular(5)), sp::Shape::makePolygon(v65.data(), v65.size())};
   sp::ObstacleMap<> map;
   configure(&map);
   std::size_t bad = 99;
-  EXPECT_EQ(map.assign(list.data(), list.size(), &bad), sp::Status::kCapacityExceeded);
+  EXPECT_EQ(map.assign(list.data(), list.size(), &bad), sp::Status::kInvalidObstacle);
   EXPECT_EQ(bad, 1u);
   EXPECT_EQ(map.obstacleCount(), 0u);
   EXPECT_EQ(map.blockedCount(), 0u);
