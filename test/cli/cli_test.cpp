@@ -293,12 +293,15 @@ TEST(CliWorkcell, EveryWorkcellPlansWithWellFormedJsonAndACollisionFreePath) {
     const long cells = std::lround((cell.hi1 - cell.lo1) / cell.step1) * std::lround((cell.hi2 - cell.lo2) / cell.step2);
     EXPECT_EQ(j["grid"]["cells"].get<long>(), cells);
 
-    // Start and goal collisions decided here, independently (none of these files is within a
-    // micrometre of touching at its start or goal).
+    // Start and goal collisions decided here, independently. A start or goal within a
+    // micrometre of touching (110_start_touching_fence) is free but its conservative cell is
+    // blocked; the reference test (test/reference) decides that case exactly.
     const double m_start = wg::margin(cell, cell.start_deg.x, cell.start_deg.y);
     const double m_goal = wg::margin(cell, cell.goal_deg.x, cell.goal_deg.y);
-    ASSERT_GT(std::fabs(m_start), 1e-6);
-    ASSERT_GT(std::fabs(m_goal), 1e-6);
+    if (std::fabs(m_start) <= 1e-6 || std::fabs(m_goal) <= 1e-6) {
+      EXPECT_TRUE(status == "start_cell_blocked" || status == "goal_cell_blocked" || status == "ok") << status;
+      continue;
+    }
     if (m_start < 0.0) {
       EXPECT_EQ(status, "start_in_collision");
       EXPECT_EQ(r.exit_code, 1);
