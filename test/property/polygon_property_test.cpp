@@ -38,19 +38,7 @@ namespace {
 
 using namespace scara_property;
 
-struct Params {
-  std::uint64_t seed = 20261220;
-  int cases = 80;
-  int first = 0;
-};
-Params g_params;
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+BatchParams g_params{20261220, 80};
 
 double stepOfCase(int i) {
   const int k = i % 40;
@@ -302,7 +290,7 @@ std::string checkCase(const Case& k, std::uint64_t case_seed, Stats* st) {
 }
 
 TEST(PolygonProperty, RandomPolygonScenesAgreeWithReference) {
-  const Params prm = g_params;
+  const BatchParams prm = g_params;
   std::printf("[ polygon ] SCARA_POLYGON_SEED=%" PRIu64 " SCARA_POLYGON_FIRST=%d SCARA_POLYGON_CASES=%d\n", prm.seed,
               prm.first, prm.cases);
   Stats st;
@@ -346,29 +334,10 @@ TEST(PolygonProperty, RandomPolygonScenesAgreeWithReference) {
   }
 }
 
-bool parseFlag(const char* arg, const char* name, std::string* value) {
-  const std::size_t n = std::strlen(name);
-  if (std::strncmp(arg, name, n) != 0 || arg[n] != '=') return false;
-  *value = arg + n + 1;
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (const char* e = std::getenv("SCARA_POLYGON_SEED")) g_params.seed = std::strtoull(e, nullptr, 10);
-  if (const char* e = std::getenv("SCARA_POLYGON_CASES")) g_params.cases = std::atoi(e);
-  if (const char* e = std::getenv("SCARA_POLYGON_FIRST")) g_params.first = std::atoi(e);
-  for (int i = 1; i < argc; ++i) {
-    std::string v;
-    if (parseFlag(argv[i], "--seed", &v)) g_params.seed = std::strtoull(v.c_str(), nullptr, 10);
-    else if (parseFlag(argv[i], "--cases", &v)) g_params.cases = std::atoi(v.c_str());
-    else if (parseFlag(argv[i], "--first", &v)) g_params.first = std::atoi(v.c_str());
-    else {
-      std::fprintf(stderr, "unknown argument %s (use --seed=S --cases=N --first=F)\n", argv[i]);
-      return 2;
-    }
-  }
+  if (!scara_property::readBatchParams(argc, argv, "SCARA_POLYGON", &g_params)) return 2;
   return RUN_ALL_TESTS();
 }

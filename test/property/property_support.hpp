@@ -3,6 +3,10 @@
 // doc/reliability.md.
 #pragma once
 
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -33,6 +37,42 @@ constexpr double kRetryTol = 1e-8;
 /// At most this many retries per C-space (a circle whose inflated edge passes within 1e-10 m of
 /// the base leaves a whole band of cells at a margin of ~1e-10 m, which no cap decides).
 constexpr int kMaxRetries = 8;
+
+/// Seed, case count and first case of a randomised batch.
+struct BatchParams {
+  std::uint64_t seed;
+  int cases;
+  int first = 0;
+};
+
+/// The mixer that turns (seed, case index) into a case's own seed.
+inline std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// Reads <prefix>_SEED, <prefix>_CASES, <prefix>_FIRST from the environment, then --seed=S
+/// --cases=N --first=F from the arguments left after the gtest flags. False (with a message)
+/// for an unknown argument.
+inline bool readBatchParams(int argc, char** argv, const std::string& prefix, BatchParams* p) {
+  if (const char* e = std::getenv((prefix + "_SEED").c_str())) p->seed = std::strtoull(e, nullptr, 10);
+  if (const char* e = std::getenv((prefix + "_CASES").c_str())) p->cases = std::atoi(e);
+  if (const char* e = std::getenv((prefix + "_FIRST").c_str())) p->first = std::atoi(e);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) { return a.rfind(name, 0) == 0 ? a.substr(std::strlen(name)) : std::string(); };
+    if (!value("--seed=").empty()) p->seed = std::strtoull(value("--seed=").c_str(), nullptr, 10);
+    else if (!value("--cases=").empty()) p->cases = std::atoi(value("--cases=").c_str());
+    else if (!value("--first=").empty()) p->first = std::atoi(value("--first=").c_str());
+    else {
+      std::fprintf(stderr, "unknown argument %s (use --seed=S --cases=N --first=F)\n", argv[i]);
+      return false;
+    }
+  }
+  return true;
+}
 
 inline ref::RefRobot toRef(const sp::Robot& r) {
   return ref::RefRobot{r.link_length[0], r.link_length[1], r.link_radius[0], r.link_radius[1],

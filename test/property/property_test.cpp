@@ -43,19 +43,7 @@ using namespace scara_property;
 
 constexpr int kDefaultCases = 3000;
 constexpr std::uint64_t kDefaultSeed = 20261213;
-struct Params {
-  std::uint64_t seed = kDefaultSeed;
-  int cases = kDefaultCases;
-  int first = 0;
-};
-Params g_params;
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+BatchParams g_params{kDefaultSeed, kDefaultCases};
 
 struct Case {
   sp::PlannerConfig cfg;
@@ -500,7 +488,7 @@ std::string describe(const Case& k) {
 }
 
 TEST(Property, RandomScenariosAgreeWithReference) {
-  const Params prm = g_params;
+  const BatchParams prm = g_params;
   std::printf("[ property ] SCARA_PROPERTY_SEED=%" PRIu64 " SCARA_PROPERTY_FIRST=%d SCARA_PROPERTY_CASES=%d\n", prm.seed,
               prm.first, prm.cases);
   Stats st;
@@ -557,29 +545,10 @@ TEST(Property, RandomScenariosAgreeWithReference) {
   }
 }
 
-bool parseFlag(const char* arg, const char* name, std::string* value) {
-  const std::size_t n = std::strlen(name);
-  if (std::strncmp(arg, name, n) != 0 || arg[n] != '=') return false;
-  *value = arg + n + 1;
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (const char* e = std::getenv("SCARA_PROPERTY_SEED")) g_params.seed = std::strtoull(e, nullptr, 10);
-  if (const char* e = std::getenv("SCARA_PROPERTY_CASES")) g_params.cases = std::atoi(e);
-  if (const char* e = std::getenv("SCARA_PROPERTY_FIRST")) g_params.first = std::atoi(e);
-  for (int i = 1; i < argc; ++i) {
-    std::string v;
-    if (parseFlag(argv[i], "--seed", &v)) g_params.seed = std::strtoull(v.c_str(), nullptr, 10);
-    else if (parseFlag(argv[i], "--cases", &v)) g_params.cases = std::atoi(v.c_str());
-    else if (parseFlag(argv[i], "--first", &v)) g_params.first = std::atoi(v.c_str());
-    else {
-      std::fprintf(stderr, "unknown argument %s (use --seed=S --cases=N --first=F)\n", argv[i]);
-      return 2;
-    }
-  }
+  if (!scara_property::readBatchParams(argc, argv, "SCARA_PROPERTY", &g_params)) return 2;
   return RUN_ALL_TESTS();
 }
