@@ -144,11 +144,9 @@ TEST(ShapeInput, DegenerateBoxIsBadSize) {
   EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0.3, 0.2, -1.0, -1.0, 0.0)), sp::ShapeError::kBadSize);
 }
 
-// Known disagreement with the documented reason (reported to the lead, issue 17): an exactly
-// collinear polygon is kSelfIntersecting (its edges fold back on each other) although
-// ShapeError::kZeroArea documents "all vertices on one line". It is refused either way
-// (kInvalidObstacle, tested below); enable once the reason is settled.
-TEST(ShapeInput, DISABLED_CollinearPolygonIsZeroArea) {
+// Vertices all on one line are reported as zero area (not as the edges folding back on each
+// other, which they also do).
+TEST(ShapeInput, CollinearPolygonIsZeroArea) {
   EXPECT_EQ(sp::shapeError(poly({{0.3, 0.2}, {0.4, 0.2}, {0.5, 0.2}})), sp::ShapeError::kZeroArea);
   EXPECT_EQ(sp::shapeError(poly({{0.3, 0.2}, {0.4, 0.25}, {0.5, 0.3}, {0.6, 0.35}})), sp::ShapeError::kZeroArea);
 }
