@@ -111,8 +111,6 @@ sp::GridGeometry gridFor(const sp::Robot& robot, double step_deg) {
 
 /// RRTConnect's median time to a first path (ms), or -1 when a solve failed.
 double rrtConnectMs(const Workcell& c, int reps) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  ompl::RNG::setSeed(7);
   std::vector<double> t;
   for (int i = 0; i < reps + 1; ++i) {
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -162,6 +160,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(7);  // once, before any sampling: RRTConnect's runs are repeatable
   const Workcell cell = makeWorkcell();
   std::vector<sp::CircleObstacle> cover;
   for (const BoxSpec& b : kBoxes)

@@ -274,7 +274,7 @@ void checkPlan(H& h, const JointVector& start, const JointVector& goal, Status s
   for (std::size_t i = 0; i < w.size(); ++i) FUZZ_CHECK(h.planner.cspace().configurationFree(w[i]));
 #endif
   // The core's own certified check agrees on every segment it returned.
-  for (std::size_t i = 0; i + 1 < w.size(); ++i) FUZZ_CHECK(h.planner.obstacles().motionFree(w[i], w[i + 1]));
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) FUZZ_CHECK(h.planner.cspace().motionFree(w[i], w[i + 1]));
 }
 
 struct StopCounter {
@@ -434,7 +434,7 @@ void run(FuzzedDataProvider& p, bool fixed) {
           }
         } else {
           FUZZ_CHECK(bad == first_bad);
-          FUZZ_CHECK(h->planner.obstacles().obstacleCount() == 0);
+          FUZZ_CHECK(h->planner.cspace().obstacleCount() == 0);
         }
         break;
       }

@@ -186,7 +186,7 @@ std::string checkCase(const Case& k, std::uint64_t case_seed, Stats* st) {
   sp::PathResult<> res;
   const sp::Status status = planner.plan(k.start, k.goal, &res);
   ++st->status[sp::toKey(status)];
-  const auto& pmap = planner.obstacles();
+  const auto& pmap = planner.cspace();
   for (int row = 0; row < grid.rows(); ++row) {
     for (int col = 0; col < grid.cols(); ++col) {
       const sp::Cell c{col, row};

@@ -228,8 +228,8 @@ TEST(ShapeInput, AssignWithABadShapeLeavesTheMapEmpty) {
     bad = 99;
     EXPECT_EQ(planner.setObstacles(list.data(), list.size(), &bad), sp::Status::kInvalidObstacle);
     EXPECT_EQ(bad, 2u);
-    EXPECT_EQ(planner.obstacles().obstacleCount(), 0u);
-    EXPECT_EQ(planner.obstacles().blockedCount(), 0u);
+    EXPECT_EQ(planner.cspace().obstacleCount(), 0u);
+    EXPECT_EQ(planner.cspace().blockedCount(), 0u);
   }
   // A 65-gon at index 1 (beyond the shape's own capacity: invalid).
   std::vector<sp::Shape> list = {poly(regular(5)), sp::Shape::makePolygon(v65.data(), v65.size())};

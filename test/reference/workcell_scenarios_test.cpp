@@ -122,7 +122,7 @@ std::string auditAt(const Workcell& w, std::array<double, 2> step_deg, sp::CellM
   std::size_t bad = 0;
   const sp::Status s = planner.setObstacles(shapes.data(), shapes.size(), &bad);
   if (s != sp::Status::kOk) return std::string("setObstacles: ") + sp::toKey(s) + " at " + std::to_string(bad);
-  CSpaceAudit a = auditCSpaceWorld(planner.obstacles(), cfg.step, w.scene.world());
+  CSpaceAudit a = auditCSpaceWorld(planner.cspace(), cfg.step, w.scene.world());
   std::size_t blocked = 0;
   for (bool b : a.core_blocked) blocked += b;
   std::printf("[ workcell ]   %s cells at %g x %g deg: %lld cells, %zu blocked, %lld ambiguous\n", sp::toString(mode),
@@ -201,7 +201,7 @@ TEST_P(WorkcellScenario, CellsAndPlanAgreeWithReference) {
   }
   if (status != sp::Status::kOk && status != sp::Status::kNoPath) return;
   // The core's cells (all rasterised) and Dijkstra on them.
-  const auto& map = planner.obstacles();
+  const auto& map = planner.obstacleMap();
   std::vector<bool> core_blocked(grid.cellCount());
   for (int row = 0; row < grid.rows(); ++row)
     for (int col = 0; col < grid.cols(); ++col)
