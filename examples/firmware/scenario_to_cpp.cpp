@@ -38,6 +38,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 2;
     }
+    for (const auto& o : s.obstacles) {
+      if (o.kind != scara_planner::ShapeKind::kCircle || s.keep_in) {
+        std::fprintf(stderr, "%s: the firmware example takes circles only\n", argv[i]);
+        return 2;
+      }
+    }
     if (!s.goal || s.cost != scara_planner::CostModel::kJointDistance) {
       std::fprintf(stderr, "%s: the firmware example takes joint goals with the joint_distance cost only\n", argv[i]);
       return 2;
@@ -55,7 +61,8 @@ int main(int argc, char** argv) {
     max_cells = std::max(max_cells, grid.cellCount());
     max_obstacles = std::max(max_obstacles, s.obstacles.size());
     body += "constexpr scara_planner::CircleObstacle " + id + "Obstacles[] = {";
-    for (const auto& c : s.obstacles) body += "{" + hex(c.x) + ", " + hex(c.y) + ", " + hex(c.radius) + "}, ";
+    for (const auto& o : s.obstacles)
+      body += "{" + hex(o.circle.x) + ", " + hex(o.circle.y) + ", " + hex(o.circle.radius) + "}, ";
     if (s.obstacles.empty()) body += "{0.0, 0.0, 0.0}";  // an array needs an element; n says 0
     body += "};\n";
     table += "    {\"" + name + "\", {" + hex(r.link_length[0]) + ", " + hex(r.link_length[1]) + "}, {" +

@@ -399,7 +399,8 @@ class ObstacleMap {
                     return true;
                   free = scara_planner::motionFree(robot_, s.shape, clearance, a, b, tol);
                   return free;
-                });
+                },
+                !own);
     return free;
   }
 
@@ -457,9 +458,10 @@ class ObstacleMap {
 
   /// Visits the active slots whose enclosing circle may matter: descend(circle) says whether
   /// a subtree under that circle may; visit(slot) returns false to stop. Fences and other
-  /// unbounded shapes are always visited.
+  /// unbounded shapes are always visited; obstacles that can block nothing (an empty
+  /// footprint: out of reach, or under the links) only when `far` is true.
   template <typename Descend, typename Visit>
-  void forEachNear(Descend&& descend, Visit&& visit) const {
+  void forEachNear(Descend&& descend, Visit&& visit, bool far = true) const {
     if (MaxObstacles != 0 && MaxObstacles <= kTreeThreshold) {  // never enough for the tree
       for (const Slot& s : slots_)
         if (s.active && !visit(s)) return;
@@ -474,26 +476,30 @@ class ObstacleMap {
       if (!tree_valid_) buildTree();
       for (std::uint32_t id : unbounded_)
         if (!visit(slots_[id])) return;
-      detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend,
-                                [&](std::uint32_t id) { return visit(slots_[id]); });
+      bool go = true;
+      auto leaf = [&](std::uint32_t id) { return go = visit(slots_[id]); };
+      detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, leaf);
+      if (far && go) detail::visitBoundingTree(far_nodes_.data(), far_size_, far_.data(), descend, leaf);
     }
   }
 
   void buildTree() const {
-    tree_size_ = 0;
+    tree_size_ = far_size_ = 0;
     unbounded_.clear();
-    bool ok = bounds_.resize(slots_.size()) && tree_items_.resize(slots_.size());
-    std::size_t n = 0;
+    bool ok = bounds_.resize(slots_.size()) && tree_items_.resize(slots_.size()) && far_.resize(slots_.size());
+    std::size_t n = 0, n_far = 0;
     for (std::size_t i = 0; ok && i < slots_.size(); ++i) {
       if (!slots_[i].active) continue;
       bool bounded = true;
       bounds_[i] = boundingCircle(slots_[i].shape, &bounded);
-      if (bounded) tree_items_[n++] = static_cast<std::uint32_t>(i);
-      else ok = unbounded_.pushBack(static_cast<std::uint32_t>(i));
+      if (!bounded) ok = unbounded_.pushBack(static_cast<std::uint32_t>(i));
+      else if (slots_[i].n_ranges == 0) far_[n_far++] = static_cast<std::uint32_t>(i);
+      else tree_items_[n++] = static_cast<std::uint32_t>(i);
     }
-    if (ok) ok = tree_nodes_.resize(2 * n + 1);
+    if (ok) ok = tree_nodes_.resize(2 * n + 1) && far_nodes_.resize(2 * n_far + 1);
     SCARA_PLANNER_ASSERT(ok);  // every buffer holds at least as many entries as slots_
     tree_size_ = detail::buildBoundingTree(bounds_.data(), tree_items_.data(), n, tree_nodes_.data());
+    far_size_ = detail::buildBoundingTree(bounds_.data(), far_.data(), n_far, far_nodes_.data());
     tree_valid_ = true;
   }
 
@@ -788,9 +794,13 @@ class ObstacleMap {
       MaxObstacles == 0 ? 0 : (MaxObstacles <= detail::kBroadPhaseThreshold ? 1 : MaxObstacles);
   static constexpr std::size_t kTreeNodes = kTreeCap == 0 ? 0 : 2 * kTreeCap + 1;
   mutable Buffer<CircleObstacle, kTreeCap> bounds_;  // enclosing circle, by slot
-  mutable Buffer<std::uint32_t, kTreeCap> tree_items_, unbounded_;
+  mutable Buffer<std::uint32_t, kTreeCap> tree_items_, unbounded_, far_;
   mutable Buffer<detail::BoundingNode, kTreeNodes> tree_nodes_;
   mutable std::size_t tree_size_ = 0;
+  // The same over the obstacles that block nothing at the options' clearance (far_: their
+  // slots), looked at only by queries with a larger clearance.
+  mutable Buffer<detail::BoundingNode, kTreeNodes> far_nodes_;
+  mutable std::size_t far_size_ = 0;
   mutable bool tree_valid_ = false;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
   // One bit per column each. pending_: see setDeferred(); fenced_: pending and already blocked
