@@ -233,7 +233,7 @@ TEST(EdgeCases, CoordinatesAtTheDocumentedMaximumAreAcceptedBeyondRejected) {
   EdgeCase s;
   s.cfg = config(0.35, 0.25, -120, 120, -120, 120, 6, 6);
   ASSERT_EQ(s.build(), Status::kOk);
-  auto& map = s.planner->cspace();
+  auto& map = s.planner->obstacleMap();
   EXPECT_EQ(map.add({sp::kMaxCoordinate, -sp::kMaxCoordinate, sp::kMaxCoordinate}), Status::kOk);
   EXPECT_EQ(map.add({std::nextafter(sp::kMaxCoordinate, 2e6), 0.0, 1.0}), Status::kInvalidObstacle);
   EXPECT_EQ(map.add({0.0, 0.0, std::nextafter(sp::kMaxCoordinate, 2e6)}), Status::kInvalidObstacle);

@@ -257,7 +257,7 @@ double since(std::chrono::steady_clock::time_point t) {
 /// that are added and removed again, and some circles first placed elsewhere and moved.
 template <typename P>
 std::string buildIncrementally(Gen& g, const Case& k, P* planner) {
-  auto& map = planner->cspace();
+  auto& map = planner->obstacleMap();
   std::vector<sp::ObstacleId> decoys;
   std::vector<std::size_t> order(k.circles.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
