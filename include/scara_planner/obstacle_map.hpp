@@ -438,7 +438,9 @@ class ObstacleMap {
   template <typename F>
   void columnRuns(const ShapeType& shape, int col, unsigned links, F&& f) const {
     if (!blocksLinks(shape)) return;
-    shapeRuns(shape, nullptr, col, col, links, [&](int, int first, int last) { f(first, last); });
+    const detail::CircleGeometry g =
+        detail::makeCircleGeometry(robot_, boundingCircle(shape), options_.clearance, options_.tolerance);
+    shapeRuns(shape, &g, col, col, links, [&](int, int first, int last) { f(first, last); });
   }
 
  private:
@@ -623,20 +625,16 @@ class ObstacleMap {
   }
 
   /// Calls f(col, first_row, last_row) for every blocked run of rows of one obstacle in
-  /// columns [first, last]; g: the circle's geometry when known (else computed here).
+  /// columns [first, last]; g: the geometry of the circle (or of the polygon's enclosing circle).
   template <typename F>
   void shapeRuns(const ShapeType& shape, const detail::CircleGeometry* g, int first_col, int last_col,
                  unsigned links, F&& f) const {
     if (shape.kind == ShapeKind::kCircle) {
-      if (g) {
-        detail::ColumnRasterizer raster(robot_, *g, grid_, options_.mode, links);
-        runsOf<detail::SpanList>(raster, first_col, last_col, f);
-      } else {
-        const detail::CircleGeometry cg =
-            detail::makeCircleGeometry(robot_, shape.circle, options_.clearance, options_.tolerance);
-        detail::ColumnRasterizer raster(robot_, cg, grid_, options_.mode, links);
-        runsOf<detail::SpanList>(raster, first_col, last_col, f);
-      }
+      // The circle's own geometry (a slot's): nothing else on this frame, which plan() reaches
+      // through deferral (firmware stack).
+      SCARA_PLANNER_ASSERT(g != nullptr);
+      detail::ColumnRasterizer raster(robot_, *g, grid_, options_.mode, links);
+      runsOf<detail::SpanList>(raster, first_col, last_col, f);
       return;
     }
     if constexpr (MaxVertices > 0) polygonRuns(shape, first_col, last_col, links, f);
