@@ -268,6 +268,16 @@ long cellIdOf(const wg::Cell& c, double q1, double q2) {
   return row * cols + col + 1;
 }
 
+/// Does the closed cell `id` hold (q1, q2)? A configuration on a cell edge lies in every cell
+/// that edge bounds; the planner may take any of them.
+bool cellHolds(const wg::Cell& c, long id, double q1, double q2) {
+  const long cols = std::lround((c.hi1 - c.lo1) / c.step1);
+  const long col = (id - 1) % cols, row = (id - 1) / cols;
+  const double eps = 1e-9;
+  return q1 >= c.lo1 + col * c.step1 - eps && q1 <= c.lo1 + (col + 1) * c.step1 + eps &&
+         q2 >= c.lo2 + row * c.step2 - eps && q2 <= c.lo2 + (row + 1) * c.step2 + eps;
+}
+
 }  // namespace
 
 TEST(CliWorkcell, ThePublicWorkcellFilesAreInTheRepository) {
@@ -321,8 +331,8 @@ TEST(CliWorkcell, EveryWorkcellPlansWithWellFormedJsonAndACollisionFreePath) {
     const auto& ids = j["cell_ids"];
     const auto& path = j["path_deg"];
     ASSERT_EQ(path.size(), ids.size() + 2);
-    EXPECT_EQ(ids.front().get<long>(), cellIdOf(cell, cell.start_deg.x, cell.start_deg.y));
-    EXPECT_EQ(ids.back().get<long>(), cellIdOf(cell, cell.goal_deg.x, cell.goal_deg.y));
+    EXPECT_TRUE(cellHolds(cell, ids.front().get<long>(), cell.start_deg.x, cell.start_deg.y)) << ids.front();
+    EXPECT_TRUE(cellHolds(cell, ids.back().get<long>(), cell.goal_deg.x, cell.goal_deg.y)) << ids.back();
     for (std::size_t i = 0; i < ids.size(); ++i) {
       EXPECT_FALSE(blocked.count(ids[i].get<long>())) << "path cell " << ids[i] << " is blocked";
       EXPECT_EQ(cellIdOf(cell, path[i + 1][0].get<double>(), path[i + 1][1].get<double>()), ids[i].get<long>());

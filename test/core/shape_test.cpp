@@ -94,17 +94,18 @@ TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
   const sp::GridGeometry grid = gridOf(robot, 6.0);
   sp::ObstacleMap<> map;
   ASSERT_EQ(map.configure(robot, grid, sp::CSpaceOptions{}), sp::Status::kOk);
+  // Small obstacles (boxes and circles of 5 to 20 mm), so that motions are both free and not.
   std::vector<sp::Shape> shapes;
-  for (int i = 0; i < 300; ++i) {
-    sp::Shape s = randomShape(rng);
-    if (s.kind == sp::ShapeKind::kCircle) s.circle.radius *= 0.2;  // small: many free motions
-    shapes.push_back(s);
+  for (int i = 0; i < 120; ++i) {
+    const sp::Point2 c(-0.65 + 1.3 * u(rng), -0.65 + 1.3 * u(rng));
+    shapes.push_back(i % 2 ? sp::Shape::makeCircle(c.x(), c.y(), 0.005 + 0.01 * u(rng))
+                           : sp::Shape::makeBox(c.x(), c.y(), 0.01 + 0.02 * u(rng), 0.01 + 0.02 * u(rng), 6.0 * u(rng)));
   }
   ASSERT_EQ(map.assign(shapes.data(), shapes.size()), sp::Status::kOk);
   int free_motions = 0;
   for (int q = 0; q < 200; ++q) {
     const sp::JointVector a(-2.0 + 4.0 * u(rng), -2.0 + 4.0 * u(rng));
-    const sp::JointVector b = a + sp::JointVector(0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5));
+    const sp::JointVector b = a + sp::JointVector(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5));
     const double extra = q % 2 ? 0.02 : 0.0;
     bool scan_free = true;
     double scan_margin = std::numeric_limits<double>::infinity(), scan_clear = scan_margin;
@@ -126,7 +127,9 @@ TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
     sp::ObstacleId id = 0;
     int link = -1;
     EXPECT_EQ(map.clearanceAt(pose, &id, &link), scan_clear) << q;
-    EXPECT_EQ(id, scan_id) << q;
+    // Overlaps tie (a crossing link's depth is a lower bound, the same for several boxes): the
+    // obstacle is unique only for a positive clearance.
+    if (scan_clear > 0.0) EXPECT_EQ(id, scan_id) << q;
   }
   // Both answers occur, so the comparison means something.
   EXPECT_GT(free_motions, 10);
