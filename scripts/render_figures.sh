@@ -2,7 +2,9 @@
 # Regenerates the README figures of the reference case (MR-401-600, paper example) into
 # doc/images/: reference_{cspace,workspace,motion}.svg, their PNGs (rsvg-convert; motion.png is
 # the start pose, the SVG is the animation) and reference_index.png (headless Chromium
-# screenshot of index.html).
+# screenshot of index.html); and those of the pick-and-place workcell
+# (test/scenarios/workcell/pick_place_cell.yaml): workcell_{cspace,workspace}.svg / .png and
+# workcell_index.png.
 # Usage: scripts/render_figures.sh [BUILD_DIR]   (default build/figures; configured and built
 #        here with the tools only, -j2)
 set -euo pipefail
@@ -30,4 +32,12 @@ for f in cspace workspace motion; do
   fi
 done
 "$root/scripts/screenshot_index.sh" "$out/reference" "$images/reference_index.png" 1700,1150 >/dev/null
-ls -1 "$images"/reference_*
+
+# The pick-and-place cell: boxes, polygons, a circle and a keep-in fence.
+"$build/scara_plan" "$root/test/scenarios/workcell/pick_place_cell.yaml" --plot "$out/workcell" >/dev/null
+for f in cspace workspace; do
+  cp "$out/workcell/$f.svg" "$images/workcell_$f.svg"
+  if command -v rsvg-convert >/dev/null; then rsvg-convert "$out/workcell/$f.svg" -o "$images/workcell_$f.png"; fi
+done
+"$root/scripts/screenshot_index.sh" "$out/workcell" "$images/workcell_index.png" 1900,1250 >/dev/null
+ls -1 "$images"/reference_* "$images"/workcell_*
