@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (validate(s.robot) != Status::kOk) failInvariant("parsed robot rejected by the core", text);
-  for (const CircleObstacle& c : s.obstacles)
+  for (const Shape& c : plannerShapes(s))  // circles, polygons, boxes and the fence
     if (validate(c) != Status::kOk) failInvariant("parsed obstacle rejected by the core", text);
   if (!s.start.allFinite() || (s.goal && !s.goal->allFinite()) || !std::isfinite(s.clearance))
     failInvariant("non-finite start/goal/clearance", text);
