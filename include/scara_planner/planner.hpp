@@ -44,9 +44,21 @@ struct PlannerConfig {
 /// Phases reported to PlanHooks::on_phase so that callers can time them (the core has no clock).
 enum class PlanPhase : std::uint8_t { kSearchBegin, kSearchEnd, kPathEnd };
 
-/// The caller's hooks into plan(): a stop predicate and a callback at each PlanPhase.
+/// Blocking on top of the obstacle map, for bodies the map does not model (the tool of
+/// third_axis.hpp). Every test must be conservative: a cell reported free holds no blocked
+/// configuration (in centre mode: its centre is free), a motion reported free is free.
+struct BlockingOverlay {
+  void* ctx = nullptr;  ///< the overlay's state, passed to each test
+  bool (*cell_blocked)(void* ctx, const Cell& cell) = nullptr;             ///< the whole closed cell
+  bool (*configuration_blocked)(void* ctx, const JointVector& q) = nullptr;  ///< one configuration
+  bool (*motion_blocked)(void* ctx, const JointVector& a, const JointVector& b) = nullptr;  ///< straight motion
+};
+
+/// The caller's hooks into plan(): a stop predicate, a callback at each PlanPhase and an
+/// optional blocking overlay (with one, the search is A*: jump points read the map's bits).
 struct PlanHooks {
   StopPredicate stop;  ///< polled during the search; true ends it with kStopped
+  const BlockingOverlay* overlay = nullptr;  ///< extra blocking; nullptr: the map alone
   void (*on_phase)(void* ctx, PlanPhase phase) = nullptr;  ///< called with ctx at each phase; nullptr: none
   void* ctx = nullptr;  ///< the caller's state, passed to on_phase
   /// Calls on_phase(ctx, p) when set.
@@ -208,7 +220,7 @@ class Planner {
     out->cost = out->length = std::numeric_limits<double>::infinity();
     out->expanded = out->reachable_cells = out->scanned = out->searches = 0;
     out->start_cell = out->goal_cell = 0;
-    out->status = checkEndpoints(start, goal, out);
+    out->status = checkEndpoints(start, goal, out, hooks.overlay);
     if (out->status != Status::kOk) return out->status;
     const GridGeometry& grid = map_.grid();
     const CellIndex s = grid.index(start_cell_), g = grid.index(goal_cell_);
@@ -277,6 +289,16 @@ class Planner {
  private:
   SearchResult search(CellIndex s, CellIndex g, const PlanHooks& hooks) {
     const GridGeometry& grid = map_.grid();
+    if (const BlockingOverlay* o = hooks.overlay) {
+      auto blocked = [this, o, &grid](CellIndex c) { return map_.blocked(c) || o->cell_blocked(o->ctx, grid.cell(c)); };
+      if (map_.options().mode == CellMode::kConservative)
+        return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
+      auto move_ok = [this, o, &grid](CellIndex a, CellIndex b) {
+        const JointVector qa = grid.centre(grid.cell(a)), qb = grid.centre(grid.cell(b));
+        return map_.motionFree(qa, qb) && !o->motion_blocked(o->ctx, qa, qb);
+      };
+      return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
+    }
     auto blocked = [this](CellIndex c) { return map_.blocked(c); };
     if (use_jump_point_)
       return jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s, g, costs_,
@@ -357,14 +379,16 @@ class Planner {
   }
 
   /// Picks a free cell holding q whose centre q can reach in a straight, free line.
-  bool pickCell(const JointVector& q, Cell* out) const {
+  bool pickCell(const JointVector& q, Cell* out, const BlockingOverlay* o) const {
     const GridGeometry& grid = map_.grid();
     Cell cand[4];
     const int n = grid.cellsContaining(q, cand);
     for (int i = 0; i < n; ++i) {
-      if (map_.blocked(cand[i])) continue;
+      if (map_.blocked(cand[i]) || (o && o->cell_blocked(o->ctx, cand[i]))) continue;
       // In conservative mode the closed cell is free and convex, so the join is free.
-      if (map_.options().mode == CellMode::kCenter && !map_.motionFree(q, grid.centre(cand[i]))) continue;
+      if (map_.options().mode == CellMode::kCenter &&
+          (!map_.motionFree(q, grid.centre(cand[i])) || (o && o->motion_blocked(o->ctx, q, grid.centre(cand[i])))))
+        continue;
       *out = cand[i];
       return true;
     }
@@ -373,20 +397,20 @@ class Planner {
   }
 
   template <typename R>
-  Status checkEndpoints(const JointVector& start, const JointVector& goal, R* out) {
+  Status checkEndpoints(const JointVector& start, const JointVector& goal, R* out, const BlockingOverlay* o) {
     if (!configured_) return Status::kNotConfigured;
     if (!start.allFinite() || !goal.allFinite()) return Status::kInvalidArgument;
     const Robot& robot = map_.robot();
     if (!robot.withinLimits(start)) return Status::kStartOutOfLimits;
     if (!robot.withinLimits(goal)) return Status::kGoalOutOfLimits;
-    if (!map_.configurationFree(start)) return Status::kStartInCollision;
-    if (!map_.configurationFree(goal)) return Status::kGoalInCollision;
+    if (!map_.configurationFree(start) || (o && o->configuration_blocked(o->ctx, start))) return Status::kStartInCollision;
+    if (!map_.configurationFree(goal) || (o && o->configuration_blocked(o->ctx, goal))) return Status::kGoalInCollision;
     rasterizeEndpointColumns(start, goal);
     const GridGeometry& grid = map_.grid();
-    const bool start_ok = pickCell(start, &start_cell_);
+    const bool start_ok = pickCell(start, &start_cell_, o);
     out->start_cell = grid.id(start_cell_);
     if (!start_ok) return Status::kStartCellBlocked;
-    const bool goal_ok = pickCell(goal, &goal_cell_);
+    const bool goal_ok = pickCell(goal, &goal_cell_, o);
     out->goal_cell = grid.id(goal_cell_);
     if (!goal_ok) return Status::kGoalCellBlocked;
     return Status::kOk;
