@@ -49,3 +49,8 @@ target_compile_options(bench_workcell PRIVATE -Wall -Wextra)
 add_executable(many_obstacles many_obstacles.cpp)
 target_link_libraries(many_obstacles PRIVATE scara_planner_tools)
 target_compile_options(many_obstacles PRIVATE -Wall -Wextra)
+
+# The third axis against Jump (core only).
+add_executable(bench_third_axis bench_third_axis.cpp)
+target_link_libraries(bench_third_axis PRIVATE scara_planner::core)
+target_compile_options(bench_third_axis PRIVATE -Wall -Wextra)

@@ -216,18 +216,19 @@ struct ViaOptions {
   /// deviation bound plus this margin.
   double check_margin = 2e-5;
   int max_chords = 64;  ///< chords per blend at most (a blend needing more gets a larger margin)
-  /// A blend that fails its check slows its two segments by `slow_factor` and is checked again,
-  /// at most `max_slowdowns` times; then the arm stops at that vertex.
-  int max_slowdowns = 12;
-  double slow_factor = 1.25;  ///< > 1
+  /// A corner whose blend fails its check is passed slower: its speed scale (1 at first) is
+  /// multiplied by `slow_factor`, and approach vertices on its two segments let the rest of
+  /// each segment keep its speed. After `max_slowdowns` failures the arm stops there.
+  int max_slowdowns = 16;
+  double slow_factor = 0.7;  ///< in (0, 1)
 };
 
 /// kOk, or kInvalidArgument for a non-positive margin, fewer than one chord, a negative count
-/// or a slow factor not above 1.
+/// or a slow factor outside (0, 1).
 [[nodiscard]] inline Status validate(const ViaOptions& o) {
   if (!isFinite(o.check_margin) || !(o.check_margin > 0.0) || o.max_chords < 1 || o.max_slowdowns < 0)
     return Status::kInvalidArgument;
-  if (!isFinite(o.slow_factor) || !(o.slow_factor > 1.0)) return Status::kInvalidArgument;
+  if (!isFinite(o.slow_factor) || !(o.slow_factor > 0.0) || !(o.slow_factor < 1.0)) return Status::kInvalidArgument;
   return Status::kOk;
 }
 
@@ -371,65 +372,82 @@ template <typename Checker, typename Points, std::size_t MaxPoints>
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite()) return Status::kInvalidArgument;
   out->limits_ = limits;
-  auto& P = out->points_;
-  P.clear();
-  // Distinct consecutive vertices only (a repeat would read as a stop).
+  // The distinct vertices of the input (a repeat would read as a stop).
+  Buffer<JointVector, MaxPoints> D;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!P.empty() && (points[i] - P.back()).isZero(0.0)) continue;
-    if (!P.pushBack(points[i])) return Status::kCapacityExceeded;
+    if (!D.empty() && (points[i] - D.back()).isZero(0.0)) continue;
+    if (!D.pushBack(points[i])) return Status::kCapacityExceeded;
   }
-  const std::size_t n0 = P.size();
-  st.corners = n0 > 2 ? n0 - 2 : 0;
-  out->box_lo_ = out->box_hi_ = P[0];
-  for (std::size_t i = 0; i < n0; ++i) {
-    out->box_lo_ = out->box_lo_.cwiseMin(P[i]);
-    out->box_hi_ = out->box_hi_.cwiseMax(P[i]);
+  const std::size_t nd = D.size();
+  st.corners = nd > 2 ? nd - 2 : 0;
+  out->box_lo_ = out->box_hi_ = D[0];
+  for (std::size_t i = 0; i < nd; ++i) {
+    out->box_lo_ = out->box_lo_.cwiseMin(D[i]);
+    out->box_hi_ = out->box_hi_.cwiseMax(D[i]);
   }
-  // Which vertices of the distinct polyline get a stop; slow[k]: extra time factor on segment k.
-  Buffer<std::uint8_t, MaxPoints> stop_at;
-  Buffer<double, MaxPoints> factor;
-  if (!stop_at.resize(n0) || !factor.resize(n0)) return Status::kCapacityExceeded;
-  for (std::size_t i = 0; i < n0; ++i) {
-    stop_at[i] = 0;
-    factor[i] = 1.0;
-  }
-  Buffer<JointVector, MaxPoints> distinct;
-  if (!distinct.resize(n0)) return Status::kCapacityExceeded;
-  for (std::size_t i = 0; i < n0; ++i) distinct[i] = P[i];
-  Buffer<std::size_t, MaxPoints> vertex_of;  // index in P of distinct vertex i
+  // Per distinct vertex: speed scale of the corner (1: full speed, 0: stop) and the distances
+  // of its approach vertices on the incoming and outgoing segments (radians).
+  Buffer<double, MaxPoints> scale, reach_in, reach_out;
+  Buffer<std::size_t, MaxPoints> at;  // index in P of distinct vertex i
+  if (!scale.resize(nd) || !reach_in.resize(nd) || !reach_out.resize(nd) || !at.resize(nd))
+    return Status::kCapacityExceeded;
+  for (std::size_t i = 0; i < nd; ++i) scale[i] = 1.0, reach_in[i] = reach_out[i] = 0.0;
+  Buffer<double, MaxPoints> slow;  // speed factor of each segment of P (ending at that index)
+  auto& P = out->points_;
+  auto& T = out->seg_time_;
+  auto& R = out->ramp_;
+  auto fullTime = [&](const JointVector& d) {
+    double t = 0.0;
+    for (int i = 0; i < 2; ++i) t = std::max(t, std::fabs(d[i]) / limits.max_velocity[i]);
+    return t;
+  };
 
-  for (int round = 0;; ++round) {
-    // Build the vertex list with stops as repeated vertices.
+  // Builds P (with approach vertices and stops), the segment times and the ramps; settles the
+  // times so that each segment holds half of each neighbouring blend.
+  auto build = [&]() -> Status {
     P.clear();
-    vertex_of.clear();
-    for (std::size_t i = 0; i < n0; ++i) {
-      if (!vertex_of.pushBack(P.size()) || !P.pushBack(distinct[i])) return Status::kCapacityExceeded;
-      if (stop_at[i] && !P.pushBack(distinct[i])) return Status::kCapacityExceeded;
+    slow.clear();
+    for (std::size_t i = 0; i < nd; ++i) {
+      if (i > 0) {
+        const JointVector d = D[i] - D[i - 1];
+        const double len = d.norm();
+        double a = scale[i - 1] < 1.0 ? reach_out[i - 1] : 0.0;  // after vertex i - 1
+        double b = scale[i] < 1.0 ? reach_in[i] : 0.0;            // before vertex i
+        if (a + b > 0.8 * len) {
+          const double f = 0.8 * len / (a + b);
+          a *= f;
+          b *= f;
+        }
+        if (a > 0.0) {
+          if (!P.pushBack(D[i - 1] + (a / len) * d) || !slow.pushBack(scale[i - 1])) return Status::kCapacityExceeded;
+        }
+        if (b > 0.0) {
+          if (!P.pushBack(D[i] - (b / len) * d) || !slow.pushBack(1.0)) return Status::kCapacityExceeded;
+        }
+        // The segment into vertex i: slow when it is an approach segment of vertex i (or,
+        // without approach vertices, of either end).
+        double f = b > 0.0 ? scale[i] : (a > 0.0 ? 1.0 : std::min(scale[i - 1], scale[i]));
+        if (!P.pushBack(D[i]) || !slow.pushBack(f)) return Status::kCapacityExceeded;
+      } else {
+        if (!P.pushBack(D[0]) || !slow.pushBack(1.0)) return Status::kCapacityExceeded;
+      }
+      at[i] = P.size() - 1;
+      if (i > 0 && i + 1 < nd && scale[i] == 0.0) {
+        if (!P.pushBack(D[i]) || !slow.pushBack(1.0)) return Status::kCapacityExceeded;
+      }
     }
     const std::size_t n = P.size();
-    auto& T = out->seg_time_;
-    auto& R = out->ramp_;
     if (!T.resize(n) || !R.resize(n) || !out->via_time_.resize(n)) return Status::kCapacityExceeded;
-    // Minimum segment times from the velocity limits; zero-length segments start at 0.
     T[0] = 0.0;
-    Buffer<double, MaxPoints> extra;  // the slow-down factor per segment of P
-    if (!extra.resize(n)) return Status::kCapacityExceeded;
-    for (std::size_t i = 0; i < n0; ++i) {
-      extra[vertex_of[i]] = factor[i];
-      if (stop_at[i] && vertex_of[i] + 1 < n) extra[vertex_of[i] + 1] = 1.0;
-    }
     for (std::size_t k = 1; k < n; ++k) {
-      const JointVector d = P[k] - P[k - 1];
-      double t = 0.0;
-      for (int i = 0; i < 2; ++i) t = std::max(t, std::fabs(d[i]) / limits.max_velocity[i]);
-      T[k] = t * extra[k];
+      const double f = slow[k] > 0.0 ? slow[k] : 1.0;
+      T[k] = fullTime(P[k] - P[k - 1]) / f;
     }
     auto vel = [&](std::size_t k) -> JointVector {
       if (k == 0 || k >= n || T[k] == 0.0) return JointVector::Zero();
       return (P[k] - P[k - 1]) / T[k];
     };
-    // Each segment must hold half of each neighbouring blend: raise its time until it does
-    // (times only grow, and the blends stay bounded, so this settles).
+    // Times only grow and the blends stay bounded, so this settles.
     bool settled = false;
     for (int it = 0; it < 20000 && !settled; ++it) {
       for (std::size_t k = 0; k < n; ++k) R[k] = detail::blendRamp(vel(k + 1) - vel(k), limits);
@@ -437,7 +455,7 @@ template <typename Checker, typename Points, std::size_t MaxPoints>
       for (std::size_t k = 1; k < n; ++k) {
         const double need = 0.5 * (R[k - 1].duration() + R[k].duration());
         if (T[k] < need) {
-          T[k] = T[k] + std::max(0.5 * (need - T[k]), 1e-12 * need) ;
+          T[k] += std::max(0.5 * (need - T[k]), 1e-12 * need);
           settled = false;
         }
       }
@@ -445,13 +463,44 @@ template <typename Checker, typename Points, std::size_t MaxPoints>
     if (!settled) return Status::kTrajectoryFailed;
     out->via_time_[0] = 0.5 * R[0].duration();
     for (std::size_t k = 1; k < n; ++k) out->via_time_[k] = out->via_time_[k - 1] + T[k];
+    return Status::kOk;
+  };
 
-    // Certify each blend at an interior vertex with a direction change.
+  const double kbound = linkSpeedBound(checker.robot());
+  for (int round = 0; round <= options.max_slowdowns + 2; ++round) {
+    // Approach vertices of slowed corners sit where the slow-down blend and the corner blend
+    // just meet: a few passes of placing them from the last build's ramps.
+    for (int pass = 0; pass < 4; ++pass) {
+      const Status s = build();
+      if (s != Status::kOk) return s;
+      bool moved = false;
+      for (std::size_t i = 1; i + 1 < nd; ++i) {
+        if (!(scale[i] < 1.0) || scale[i] == 0.0) continue;
+        const std::size_t k = at[i];
+        // Incoming approach segment ends at k, outgoing starts at k.
+        const double vin = T[k] > 0.0 ? (P[k] - P[k - 1]).norm() / T[k] : 0.0;
+        const double vout = T[k + 1] > 0.0 ? (P[k + 1] - P[k]).norm() / T[k + 1] : 0.0;
+        const double want_in = vin * 0.5 * (R[k - 1].duration() + R[k].duration()) * 1.0001;
+        const double want_out = vout * 0.5 * (R[k].duration() + R[k + 1].duration()) * 1.0001;
+        moved |= std::fabs(want_in - reach_in[i]) > 1e-9 || std::fabs(want_out - reach_out[i]) > 1e-9;
+        reach_in[i] = want_in;
+        reach_out[i] = want_out;
+      }
+      if (!moved) break;
+    }
+    const Status s = build();
+    if (s != Status::kOk) return s;
+    const std::size_t n = P.size();
+    auto vel = [&](std::size_t k) -> JointVector {
+      if (k == 0 || k >= n || T[k] == 0.0) return JointVector::Zero();
+      return (P[k] - P[k - 1]) / T[k];
+    };
+    // Certify the blends of the corners (approach vertices are collinear: their blends stay
+    // on the segment, like those of stops).
     bool all_free = true;
-    const double kbound = linkSpeedBound(checker.robot());
-    for (std::size_t i = 1; i + 1 < n0; ++i) {
-      if (stop_at[i]) continue;
-      const std::size_t k = vertex_of[i];
+    for (std::size_t i = 1; i + 1 < nd; ++i) {
+      if (scale[i] == 0.0) continue;
+      const std::size_t k = at[i];
       const double b = R[k].duration();
       const JointVector dv = vel(k + 1) - vel(k);
       if (b == 0.0 || dv.isZero(0.0)) continue;
@@ -472,19 +521,15 @@ template <typename Checker, typename Points, std::size_t MaxPoints>
       if (free) continue;
       all_free = false;
       if (round >= options.max_slowdowns) {
-        stop_at[i] = 1;
+        scale[i] = 0.0;
         ++st.stops;
       } else {
-        factor[i] *= options.slow_factor;
-        if (i + 1 < n0) factor[i + 1] *= options.slow_factor;
+        scale[i] *= options.slow_factor;
         ++st.slowdowns;
       }
     }
     if (all_free) break;
-    if (round > options.max_slowdowns + 1) {
-      // Every failing vertex is a stop by now; a stop's blends lie on the segments.
-      break;
-    }
+    if (round == options.max_slowdowns + 2) return Status::kTrajectoryFailed;
   }
   if (stats) *stats = st;
   return Status::kOk;

@@ -29,6 +29,7 @@
 #include "scara_planner/planner.hpp"
 #include "scara_planner/shape.hpp"
 #include "scara_planner/shortcut.hpp"
+#include "scara_planner/trajectory.hpp"
 
 namespace scara_planner {
 
@@ -369,10 +370,51 @@ inline Status scheduleZ(double xy_duration, const std::vector<HeightInterval>& i
 
 /// Options of planThirdAxis.
 struct ThirdAxisOptions {
-  ShortcutOptions shortcut{};
+  ShortcutOptions shortcut{};  ///< extra_clearance is replaced by each of room_candidates
   ViaOptions via{};
+  /// Metres of room (ShortcutOptions::extra_clearance) the shortened path keeps for the
+  /// blends; each value is tried per level and the fastest motion kept. A little room lets
+  /// the blends pass corners that wrap around obstacles at speed; none keeps the path taut.
+  std::array<double, 2> room_candidates{3e-3, 1e-4};
   double interval_resolution = 1e-5;  ///< seconds, toolIntervals' refinement
 };
+
+/// Honest lower bounds to judge a jerk-limited motion by.
+struct TimeBounds {
+  /// The acceleration-limited layer (blendPath + timeParameterize, velocity and acceleration
+  /// limits only) on the same shortened polyline: the time-optimal answer without jerk limits
+  /// for that geometry (its corners are circular arcs, the jerk-limited blends differ).
+  double accel_limited = 0.0;
+  std::array<double, 2> joint_rest_to_rest{0.0, 0.0};  ///< restToRestTime of each joint's |goal - start|
+  double z_rest_to_rest = 0.0;  ///< restToRestTime of |goal_z - start_z| (a bound on Z alone)
+  /// The largest of the above.
+  double largest() const {
+    return std::max({accel_limited, joint_rest_to_rest[0], joint_rest_to_rest[1], z_rest_to_rest});
+  }
+};
+
+/// The bounds for a polyline (collision-free for `checker`) and its end heights.
+template <typename Checker, typename Points>
+TimeBounds timeBounds(const Checker& checker, const Points& polyline, const JerkLimits& limits, double start_z,
+                      double goal_z, const AxisLimits& z_limits) {
+  TimeBounds b;
+  const std::size_t n = polyline.size();
+  if (n == 0) return b;
+  for (int i = 0; i < 2; ++i)
+    b.joint_rest_to_rest[i] = restToRestTime(polyline[n - 1][i] - polyline[0][i], limits.axis(i));
+  b.z_rest_to_rest = restToRestTime(goal_z - start_z, z_limits);
+  JointLimits acc;
+  acc.max_velocity = limits.max_velocity;
+  acc.max_acceleration = limits.max_acceleration;
+  BlendedPath<> path;
+  Trajectory<> t;
+  if (blendPath(checker, polyline, BlendOptions{}, &path) == Status::kOk &&
+      timeParameterize(path, acc, TimingOptions{}, &t) == Status::kOk)
+    b.accel_limited = t.duration();
+  else
+    b.accel_limited = std::numeric_limits<double>::quiet_NaN();
+  return b;
+}
 
 /// One level tried by planThirdAxis.
 struct LevelResult {
@@ -380,6 +422,7 @@ struct LevelResult {
   Status status = Status::kNotConfigured;
   double duration = 0.0;         ///< total motion time when planned, seconds
   double xy_duration = 0.0;      ///< the XY trajectory's time, seconds
+  double room = 0.0;             ///< the room candidate that gave it, metres
 };
 
 /// What planThirdAxis gives: the chosen motion with its route, and every level tried.
@@ -393,6 +436,7 @@ struct ThirdAxisResult {
   ViaStats via_stats;
   std::vector<HeightInterval> intervals;  ///< the chosen motion's intervals (XY time)
   AxisMotion<> motion;
+  TimeBounds bounds;               ///< lower bounds for the chosen motion (timeBounds)
 };
 
 /// Plans start -> goal (radians) with the tool from start_z to goal_z over the levels described
@@ -400,7 +444,7 @@ struct ThirdAxisResult {
 /// CSpaceOptions::link_underside_z = axis.arm_bottom_z and hold `shapes` [0, n) as its
 /// obstacles (in that order: ids are indices). The start and goal are checked for the tool at
 /// their own heights (kStartInCollision / kGoalInCollision). Statuses: kOk, kInvalidArgument,
-/// the planner's statuses of the best level tried when none succeeds.
+/// otherwise the status of the highest level tried (the most permissive) when none succeeds.
 template <typename PlannerT, std::size_t V>
 Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t n, const ThirdAxis& axis,
                      const JointVector& start, double start_z, const JointVector& goal, double goal_z,
@@ -424,7 +468,7 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
 
-  Status first_failure = Status::kOk;
+  Status last_failure = Status::kNoPath;
   double best = std::numeric_limits<double>::infinity();
   for (double level : levels) {
     LevelResult lr;
@@ -435,26 +479,38 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
     h.overlay = &overlay;
     PathResult<> path;
     lr.status = planner.plan(start, goal, &path, h);
-    ThirdAxisResult cand;
-    if (lr.status == Status::kOk) {
-      const ToolChecker<typename PlannerT::Map, V> checker(planner.obstacleMap(), tool);
-      lr.status = shortenPath(checker, path.waypoints, options.shortcut, &cand.shortened, &cand.shortcut_stats);
-      if (lr.status == Status::kOk)
-        lr.status = timeViaPath(checker, cand.shortened, limits, options.via, &cand.motion.xy, &cand.via_stats);
-    }
-    if (lr.status == Status::kOk) {
-      toolIntervals(cand.motion.xy, robot, shapes, n, axis.tool_radius, clearance, floor, level, &cand.intervals,
-                    options.interval_resolution);
-      std::sort(cand.intervals.begin(), cand.intervals.end(),
-                [](const HeightInterval& a, const HeightInterval& b) { return a.t_begin < b.t_begin; });
-      lr.status = scheduleZ(cand.motion.xy.duration(), cand.intervals, start_z, goal_z, z_limits,
-                            &cand.motion.xy_start, &cand.motion.z);
-    }
-    if (lr.status == Status::kOk) {
-      lr.duration = cand.motion.duration();
-      lr.xy_duration = cand.motion.xy.duration();
-      if (lr.duration < best) {
-        best = lr.duration;
+    const ToolChecker<typename PlannerT::Map, V> checker(planner.obstacleMap(), tool);
+    bool any = false;
+    Status level_status = lr.status;
+    for (double room : options.room_candidates) {
+      if (lr.status != Status::kOk) break;
+      ThirdAxisResult cand;
+      ShortcutOptions so = options.shortcut;
+      so.extra_clearance = room;
+      Status s = shortenPath(checker, path.waypoints, so, &cand.shortened, &cand.shortcut_stats);
+      if (s == Status::kOk) s = timeViaPath(checker, cand.shortened, limits, options.via, &cand.motion.xy, &cand.via_stats);
+      if (s == Status::kOk) {
+        toolIntervals(cand.motion.xy, robot, shapes, n, axis.tool_radius, clearance, floor, level, &cand.intervals,
+                      options.interval_resolution);
+        std::sort(cand.intervals.begin(), cand.intervals.end(),
+                  [](const HeightInterval& a, const HeightInterval& b) { return a.t_begin < b.t_begin; });
+        s = scheduleZ(cand.motion.xy.duration(), cand.intervals, start_z, goal_z, z_limits, &cand.motion.xy_start,
+                      &cand.motion.z);
+      }
+      if (s != Status::kOk) {
+        if (!any) level_status = s;
+        continue;
+      }
+      const double d = cand.motion.duration();
+      if (!any || d < lr.duration) {
+        lr.duration = d;
+        lr.xy_duration = cand.motion.xy.duration();
+        lr.room = room;
+      }
+      any = true;
+      level_status = Status::kOk;
+      if (d < best) {
+        best = d;
         out->chosen = out->levels.size();
         out->path = path;
         out->shortened = cand.shortened;
@@ -462,14 +518,16 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
         out->via_stats = cand.via_stats;
         out->intervals = cand.intervals;
         out->motion = cand.motion;
+        out->bounds = timeBounds(checker, cand.shortened, limits, start_z, goal_z, z_limits);
       }
-    } else if (first_failure == Status::kOk) {
-      first_failure = lr.status;
     }
+    lr.status = level_status;
+    if (lr.status != Status::kOk) last_failure = lr.status;
     out->levels.push_back(lr);
     if (lr.status == Status::kStopped) break;
   }
-  out->status = best < std::numeric_limits<double>::infinity() ? Status::kOk : first_failure;
+  // With no level planned, the most permissive level's failure (the last) says most.
+  out->status = best < std::numeric_limits<double>::infinity() ? Status::kOk : last_failure;
   return out->status;
 }
 

@@ -8,3 +8,5 @@ scara_add_gtest(allocation_test SOURCES allocation_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/trajectory.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/trajectory.cmake)
 endif()
+# The third axis and jerk-limited timing (jerk.hpp, third_axis.hpp).
+scara_add_gtest(third_axis_test SOURCES third_axis_test.cpp)
