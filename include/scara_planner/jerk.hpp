@@ -240,6 +240,16 @@ struct ViaStats {
   std::size_t chord_checks = 0;  ///< certified segment checks of blends
 };
 
+template <std::size_t MaxPoints = 0>
+class ViaTrajectory;
+
+namespace detail {
+template <typename Checker, std::size_t MaxPoints>
+Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
+               const Buffer<std::uint8_t, MaxPoints>& original, const JerkLimits& limits, const ViaOptions& options,
+               ViaTrajectory<MaxPoints>* out, ViaStats* stats);
+}  // namespace detail
+
 /// Joint state with jerk at one instant (radians, rad/s, rad/s^2, rad/s^3, seconds).
 struct JerkState {
   double t = 0.0;               ///< seconds from the start
@@ -254,7 +264,7 @@ struct JerkState {
 /// (P_k - P_{k-1}) / T_k; blend k spans [t_k - b_k / 2, t_k + b_k / 2] and changes the velocity
 /// from segment k's to segment k + 1's (from rest at vertex 0, to rest at vertex n). A stop at a
 /// vertex is a repeated vertex (a segment of zero length and velocity). Made by timeViaPath.
-template <std::size_t MaxPoints = 0>
+template <std::size_t MaxPoints>
 class ViaTrajectory {
  public:
   /// Total time, seconds (0 for an empty or one-point trajectory).
@@ -324,8 +334,9 @@ class ViaTrajectory {
   }
 
  private:
-  template <typename C, typename P, std::size_t M>
-  friend Status timeViaPath(const C&, const P&, const JerkLimits&, const ViaOptions&, ViaTrajectory<M>*, ViaStats*);
+  template <typename C, std::size_t M>
+  friend Status detail::timeVia(const C&, const Buffer<JointVector, M>&, const Buffer<std::uint8_t, M>&,
+                                const JerkLimits&, const ViaOptions&, ViaTrajectory<M>*, ViaStats*);
 
   Buffer<JointVector, MaxPoints> points_;
   Buffer<double, MaxPoints> seg_time_;  ///< T_k, index 1..n (index 0 unused)
@@ -362,22 +373,16 @@ inline UnitRamp blendRamp(const JointVector& dv, const JerkLimits& l) {
 /// Checker: segmentFree(a, b, extra, tol) and robot(). Statuses: kOk, kInvalidArgument (empty
 /// or non-finite points, bad limits or options), kCapacityExceeded, kTrajectoryFailed (the
 /// segment times did not settle).
-template <typename Checker, typename Points, std::size_t MaxPoints>
-[[nodiscard]] Status timeViaPath(const Checker& checker, const Points& points, const JerkLimits& limits,
-                                 const ViaOptions& options, ViaTrajectory<MaxPoints>* out, ViaStats* stats = nullptr) {
+namespace detail {
+
+/// timeViaPath on distinct vertices D; original[i] says whether segment D[i-1] -> D[i] is one of
+/// the caller's (certified) segments; the straight parts of the others are checked here.
+template <typename Checker, std::size_t MaxPoints>
+Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
+               const Buffer<std::uint8_t, MaxPoints>& original, const JerkLimits& limits, const ViaOptions& options,
+               ViaTrajectory<MaxPoints>* out, ViaStats* stats) {
   ViaStats st;
-  if (stats) *stats = st;
-  if (validate(limits) != Status::kOk || validate(options) != Status::kOk || points.size() == 0)
-    return Status::kInvalidArgument;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite()) return Status::kInvalidArgument;
   out->limits_ = limits;
-  // The distinct vertices of the input (a repeat would read as a stop).
-  Buffer<JointVector, MaxPoints> D;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!D.empty() && (points[i] - D.back()).isZero(0.0)) continue;
-    if (!D.pushBack(points[i])) return Status::kCapacityExceeded;
-  }
   const std::size_t nd = D.size();
   st.corners = nd > 2 ? nd - 2 : 0;
   out->box_lo_ = out->box_hi_ = D[0];
@@ -528,8 +533,93 @@ template <typename Checker, typename Points, std::size_t MaxPoints>
         ++st.slowdowns;
       }
     }
+    // The straight part of each segment that is not the caller's: from the end of the blend at
+    // its first vertex to the start of the blend at its last (collinear blends between).
+    for (std::size_t i = 1; i < nd && all_free; ++i) {
+      if (original[i]) continue;
+      const std::size_t k0 = at[i - 1], k1 = at[i];
+      const JointVector qa = out->evaluate(out->via_time_[k0] + 0.5 * R[k0].duration()).q;
+      const JointVector qb = out->evaluate(out->via_time_[k1] - 0.5 * R[k1].duration()).q;
+      ++st.chord_checks;
+      if (!checker.segmentFree(qa, qb, options.check_margin, 1e-10)) return Status::kTrajectoryFailed;
+    }
     if (all_free) break;
     if (round == options.max_slowdowns + 2) return Status::kTrajectoryFailed;
+  }
+  if (stats) *stats = st;
+  return Status::kOk;
+}
+
+}  // namespace detail
+
+/// Times `points` (radians, start ... goal, each segment collision-free for `checker`, e.g. from
+/// shortenPath) as a ViaTrajectory under `limits`, rest to rest. Segments run as fast as the
+/// velocity limits and the blends' room allow (each blend takes half of each neighbouring
+/// segment's time at most); each blend is checked as chords with the deviation bound (joint
+/// acceleration bound times h^2 / 8, times linkSpeedBound) plus options.check_margin; a corner
+/// whose blend fails is passed slower (ViaOptions), and after options.max_slowdowns the arm
+/// stops there. A pair of close corners (a short segment between) is tried as one corner at
+/// the meeting point of its outer segments (inside the joint limits; its straight parts and
+/// blend certified like the rest), and kept when the motion is faster. Checker:
+/// segmentFree(a, b, extra, tol) and robot(). Statuses: kOk, kInvalidArgument (empty or
+/// non-finite points, bad limits or options), kCapacityExceeded, kTrajectoryFailed (the segment
+/// times did not settle).
+template <typename Checker, typename Points, std::size_t MaxPoints>
+[[nodiscard]] Status timeViaPath(const Checker& checker, const Points& points, const JerkLimits& limits,
+                                 const ViaOptions& options, ViaTrajectory<MaxPoints>* out, ViaStats* stats = nullptr) {
+  if (stats) *stats = ViaStats{};
+  if (validate(limits) != Status::kOk || validate(options) != Status::kOk || points.size() == 0)
+    return Status::kInvalidArgument;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite()) return Status::kInvalidArgument;
+  // The distinct vertices of the input (a repeat would read as a stop).
+  Buffer<JointVector, MaxPoints> D;
+  Buffer<std::uint8_t, MaxPoints> original;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!D.empty() && (points[i] - D.back()).isZero(0.0)) continue;
+    if (!D.pushBack(points[i]) || !original.pushBack(1)) return Status::kCapacityExceeded;
+  }
+  ViaStats st;
+  Status s = detail::timeVia(checker, D, original, limits, options, out, &st);
+  if (s != Status::kOk) return s;
+  const Robot& robot = checker.robot();
+  // Merge close corner pairs where that is faster; a pass per improvement, a few passes.
+  ViaTrajectory<MaxPoints> trial;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool improved = false;
+    for (std::size_t k = 1; k + 2 < D.size(); ++k) {
+      // Segment D[k] -> D[k+1] between corners k and k + 1.
+      const JointVector u = D[k] - D[k - 1], w = D[k + 2] - D[k + 1];
+      const double len = (D[k + 1] - D[k]).norm();
+      if (!(len < 0.5 * std::min(u.norm(), w.norm()))) continue;
+      // X = D[k] + alpha u = D[k+1] - beta w with alpha, beta >= 0: alpha u + beta w = r.
+      const double det = u.x() * w.y() - u.y() * w.x();
+      if (std::fabs(det) < 1e-12 * u.norm() * w.norm()) continue;
+      const JointVector r = D[k + 1] - D[k];
+      const double alpha = (r.x() * w.y() - r.y() * w.x()) / det;
+      const double beta = (u.x() * r.y() - u.y() * r.x()) / det;
+      if (!(alpha >= 0.0) || !(beta >= 0.0)) continue;
+      const JointVector X = D[k] + alpha * u;
+      if (!robot.withinLimits(X)) continue;
+      Buffer<JointVector, MaxPoints> D2;
+      Buffer<std::uint8_t, MaxPoints> o2;
+      bool fits = true;
+      for (std::size_t i = 0; i < D.size() && fits; ++i) {
+        if (i == k + 1) continue;
+        fits = D2.pushBack(i == k ? X : D[i]) && o2.pushBack(i == k || i == k + 2 ? 0 : original[i]);
+      }
+      if (!fits) return Status::kCapacityExceeded;
+      ViaStats st2;
+      if (detail::timeVia(checker, D2, o2, limits, options, &trial, &st2) != Status::kOk) continue;
+      if (!(trial.duration() < out->duration())) continue;
+      D = D2;
+      original = o2;
+      *out = trial;
+      st2.chord_checks += st.chord_checks;
+      st = st2;
+      improved = true;
+    }
+    if (!improved) break;
   }
   if (stats) *stats = st;
   return Status::kOk;
