@@ -54,9 +54,9 @@ if(TARGET scara_planner_tools)
                    "-DFILES=${_fw_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scenarios_data.cmake)
 endif()
 
-# plan()'s painted stack depth on the reference case; doc/firmware.md gives the measured figure
-# (a little over the 4 KiB goal, in the rasteriser that deferral runs inside plan()).
-set(SCARA_FIRMWARE_MAX_STACK 4608)
+# plan()'s painted stack depth on the reference case, bounded by the 4 KiB goal; doc/firmware.md
+# gives the measured figures.
+set(SCARA_FIRMWARE_MAX_STACK 4096)
 foreach(cpu m7 m4f)
   if(cpu STREQUAL "m7")
     set(_machine mps2-an500)

@@ -300,6 +300,9 @@ class ColumnRasterizer {
       if (cache_index_[k] == i) return cache_[k];
     const int slot = cache_index_[0] == i - 1 ? 1 : 0;  // keep the left neighbour of i
     forearmSpansAt(robot_, g_, grid_.edge(0, i), &cache_[slot]);
+    // Sorted and disjoint, so that projectColumn() walks their ends in order (the union, which
+    // is all that the column's cells depend on, is unchanged).
+    cache_[slot].spans.normalize();
     cache_index_[slot] = i;
     return cache_[slot];
   }
@@ -362,16 +365,13 @@ class ColumnRasterizer {
   /// Projection onto q2 of the forearm's colliding set over the closed column [a, b].
   void projectColumn(double a, double b, const EdgeSpans& left, const EdgeSpans& right, SpanList* out) const {
     const JointRange& r2 = robot_.limits[1];
-    double brk[2 * 2 * SpanList::kCapacity + CircleGeometry::kMaxCritical + 2];
-    int nb = 0;
-    brk[nb++] = r2.lower;
-    brk[nb++] = r2.upper;
-    for (const EdgeSpans* e : {&left, &right}) {
-      for (int i = 0; i < e->spans.n; ++i) {
-        brk[nb++] = std::max(r2.lower, std::min(r2.upper, e->spans.v[i].lo));
-        brk[nb++] = std::max(r2.lower, std::min(r2.upper, e->spans.v[i].hi));
-      }
-    }
+    // The breakpoints: the range bounds and the critical q2 of the column (sorted here), and the
+    // ends of both edges' spans (sorted and disjoint, see edge()), walked in merged order, all
+    // clamped to the range; no array of every breakpoint (the firmware's stack).
+    double crit[CircleGeometry::kMaxCritical + 2];
+    int nc = 0;
+    crit[nc++] = r2.lower;
+    crit[nc++] = r2.upper;
     // Candidates are wrapped into [q1 lower, q1 lower + 2 pi), which holds [a, b] but for the
     // last column's upper edge of a full-turn joint: test x and x + 2 pi.
     constexpr double kSlack = 1e-9;
@@ -379,9 +379,34 @@ class ColumnRasterizer {
     for (int i = 0; i < g_.n_critical; ++i) {
       const double q1 = g_.critical_q1[i];
       if (wraps ? withinColumn(q1, a, b, kSlack) : q1 >= a - kSlack && q1 <= b + kSlack)
-        brk[nb++] = std::max(r2.lower, std::min(r2.upper, g_.critical_q2[i]));
+        crit[nc++] = std::max(r2.lower, std::min(r2.upper, g_.critical_q2[i]));
     }
-    std::sort(brk, brk + nb);
+    std::sort(crit, crit + nc);
+    auto clampEnd = [&](const SpanList& l, int k) {  // end k of l: lo of span k / 2, or its hi
+      const Span& sp = l.v[k >> 1];
+      return std::max(r2.lower, std::min(r2.upper, (k & 1) ? sp.hi : sp.lo));
+    };
+    int ic = 0, il = 0, ir = 0;
+    const int nl = 2 * left.spans.n, nr = 2 * right.spans.n;
+    // The next breakpoint in merged order; false when all are taken.
+    auto next = [&](double* x) {
+      const double inf = std::numeric_limits<double>::infinity();
+      const double c = ic < nc ? crit[ic] : inf;
+      const double l = il < nl ? clampEnd(left.spans, il) : inf;
+      const double r = ir < nr ? clampEnd(right.spans, ir) : inf;
+      if (ic >= nc && il >= nl && ir >= nr) return false;
+      if (c <= l && c <= r) {
+        *x = c;
+        ++ic;
+      } else if (l <= r) {
+        *x = l;
+        ++il;
+      } else {
+        *x = r;
+        ++ir;
+      }
+      return true;
+    };
 
     // Seen from the arm's own frame the centre sweeps the arc psi in [phi - b, phi - a]; its end
     // directions follow from the edges' cos/sin without more trigonometry.
@@ -407,8 +432,10 @@ class ColumnRasterizer {
     const double spread = 0.5 * g_.d * arc.width;
     double open_lo = 0.0;
     bool open = false;
-    for (int i = 0; i + 1 < nb; ++i) {
-      const double lo = brk[i], hi = brk[i + 1];
+    double lo = 0.0, hi = 0.0;
+    (void)next(&hi);  // r2.lower at least
+    while (next(&lo)) {
+      std::swap(lo, hi);  // (lo, hi): consecutive breakpoints
       if (!(hi > lo)) continue;
       const double mid = 0.5 * (lo + hi);
       bool hit = left.spans.covers(mid) || right.spans.covers(mid);
@@ -426,7 +453,7 @@ class ColumnRasterizer {
       if (hit && !open) { open = true; open_lo = lo; }
       if (!hit && open) { open = false; out->add(open_lo, lo); }
     }
-    if (open) out->add(open_lo, brk[nb - 1]);
+    if (open) out->add(open_lo, hi);
     // The edge spans themselves may reach past the range bounds used as breakpoints.
     for (const EdgeSpans* e : {&left, &right})
       for (int i = 0; i < e->spans.n; ++i) out->add(e->spans.v[i].lo, e->spans.v[i].hi);
