@@ -8,7 +8,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
 # python3 and doxygen: the docs checks of ctest (test/docs).
 core=(build-essential cmake ninja-build pkg-config libeigen3-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev
-      python3 doxygen)
+      python3 python3-venv doxygen)
 # The example firmware, cross-built and run under QEMU by the core ctest (doc/firmware.md).
 core+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 ros=(ros-core-dev colcon python3-colcon-ros python3-colcon-bash python3-colcon-test-result
@@ -34,4 +34,13 @@ done
 if [ "${#missing[@]}" -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# ruckig (PyPI), the independent reference of the jerk-limited timing tests
+# (test/reference/ruckig_reference_test.py), in a virtual environment of its own.
+venv=/opt/scara_planner/venv
+if ! "$venv/bin/python3" -c "import ruckig" 2>/dev/null; then
+  $SUDO mkdir -p /opt/scara_planner
+  $SUDO /usr/bin/python3 -m venv "$venv"
+  $SUDO "$venv/bin/pip" install --quiet "ruckig==0.19.4"
 fi

@@ -452,8 +452,47 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
       if (k == 0 || k >= n || T[k] == 0.0) return JointVector::Zero();
       return (P[k] - P[k - 1]) / T[k];
     };
-    // Times only grow and the blends stay bounded, so this settles.
+    // Each segment's time: the least at or above its velocity-limited time that holds half of
+    // each neighbouring blend, the neighbours' times fixed (bisection), segment after segment
+    // until no time changes; then every constraint is checked again.
+    Buffer<double, MaxPoints> tmin;
+    if (!tmin.resize(n)) return Status::kCapacityExceeded;
+    for (std::size_t k = 0; k < n; ++k) tmin[k] = T[k];
+    auto needOf = [&](std::size_t k, double tk) {
+      const JointVector vk = tk > 0.0 ? JointVector((P[k] - P[k - 1]) / tk) : JointVector::Zero();
+      return 0.5 * (detail::blendRamp(vk - vel(k - 1), limits).duration() +
+                    detail::blendRamp(vel(k + 1) - vk, limits).duration());
+    };
+    // dirty[k]: a neighbour of segment k changed since k was last solved.
+    Buffer<std::uint8_t, MaxPoints> dirty;
+    if (!dirty.resize(n + 1)) return Status::kCapacityExceeded;
+    for (std::size_t k = 0; k <= n; ++k) dirty[k] = 1;
     bool settled = false;
+    for (int sweep = 0; sweep < 50 && !settled; ++sweep) {
+      settled = true;
+      for (std::size_t k = 1; k < n; ++k) {
+        if (!dirty[k]) continue;
+        dirty[k] = 0;
+        double t = tmin[k];
+        if (!(t >= needOf(k, t))) {
+          double lo = t, hi = std::max(2.0 * t, needOf(k, t));
+          for (int i = 0; i < 200 && !(hi >= needOf(k, hi)); ++i) lo = hi, hi *= 2.0;
+          for (int i = 0; i < 100 && hi - lo > 1e-10 * hi; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            if (mid >= needOf(k, mid)) hi = mid;
+            else lo = mid;
+          }
+          t = hi;
+        }
+        if (std::fabs(t - T[k]) > 1e-9 * (t + T[k])) {
+          settled = false;
+          dirty[k - 1] = dirty[k + 1] = 1;
+        }
+        T[k] = t;
+      }
+    }
+    // Whatever the sweeps left, times only grow from here until every segment holds its blends.
+    settled = false;
     for (int it = 0; it < 20000 && !settled; ++it) {
       for (std::size_t k = 0; k < n; ++k) R[k] = detail::blendRamp(vel(k + 1) - vel(k), limits);
       settled = true;
