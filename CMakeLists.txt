@@ -71,7 +71,8 @@ if(SCARA_PLANNER_BUILD_TOOLS)
     src/plan_report.cpp
     src/scenario_runner.cpp
     src/plot/svg_writer.cpp src/plot/figure_common.cpp src/plot/plot_data.cpp src/plot/cspace_plot.cpp
-    src/plot/workspace_plot.cpp src/plot/motion_plot.cpp src/plot/html_index.cpp src/plot/write_plots.cpp)
+    src/plot/workspace_plot.cpp src/plot/motion_plot.cpp src/plot/side_plot.cpp src/plot/html_index.cpp
+    src/plot/write_plots.cpp)
   target_include_directories(scara_planner_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(scara_planner_tools PUBLIC scara_planner::core yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_options(scara_planner_tools PRIVATE ${SCARA_PLANNER_WARNINGS})

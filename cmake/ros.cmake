@@ -68,7 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(scara_planner_fake_controller SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(scara_planner_fake_controller PRIVATE ${catkin_LIBRARIES})
 
-  foreach(t planner_node replan flood fallbacks many_obstacles move_to move_to_controller)
+  foreach(t planner_node replan flood fallbacks many_obstacles move_to move_to_controller third_axis)
     add_rostest_gtest(scara_planner_ros_${t}_test test/ros/${t}.test test/ros/${t}_test.cpp)
     if(TARGET scara_planner_ros_${t}_test)
       target_link_libraries(scara_planner_ros_${t}_test ${catkin_LIBRARIES})
@@ -79,6 +79,10 @@ if(CATKIN_ENABLE_TESTING)
                        scara_planner_fake_controller)
     endif()
   endforeach()
+  # The third-axis test checks the tool with the core's toolMargin.
+  if(TARGET scara_planner_ros_third_axis_test)
+    target_link_libraries(scara_planner_ros_third_axis_test scara_planner::core)
+  endif()
 
   # The plan service round trip from a C++ client: prints median/min/max, asserts only that
   # every call succeeds (a benchmark, not a timed test). Also runnable by itself:

@@ -36,6 +36,21 @@ sample_period: 0.004             # s, (0, 1]; the published JointTrajectory has 
                                  # one exactly at the goal, at rest. 0.004 s = 250 Hz, a typical
                                  # joint_trajectory_controller rate (at most 1e6 points per trajectory)
 
+# --- The third axis (Z, the quill with the tool; doc/ros.md "The third axis") ---------------------
+# Without z_stroke the node plans in the plane exactly as without these parameters (two joints;
+# obstacle heights only change the markers); the others are still checked.
+# config/mr_401_600_third_axis.yaml (planner.launch third_axis:=true) sets z_stroke.
+arm_bottom_z: 0.23               # m, [0, 1e6]; underside of both links above the base plane (the URDF's
+                                 # forearm); an obstacle taller than this blocks the links
+# z_stroke: [0.0, 0.2]           # m, [z_min, z_max] of the tool's lowest point (the Z joint), 0 <= z_min <=
+                                 # z_max <= arm_bottom_z; when set, every plan is three-axis (start_z, goal_z)
+tool_radius: 0.01                # m, >= 0; the tool, a vertical cylinder on the tip axis from its lowest point up to the arm
+max_jerk_deg_s3: [3600.0, 4800.0]  # deg/s^3, per joint, > 0 (with z_stroke); default: max_acceleration_deg_s2 / 0.05 s
+z_max_velocity_m_s: 1.0          # m/s, > 0 (with z_stroke); the reference arm class
+z_max_acceleration_m_s2: 10.0    # m/s^2, > 0
+z_max_jerk_m_s3: 200.0           # m/s^3, > 0
+z_joint_name: quill_joint        # the Z joint's name in trajectories (the URDF's prismatic quill), not in joint_names
+
 # --- Execution ---------------------------------------------------------------------------------
 execute: false                   # true: simulate execution, publishing joint_states along each trajectory;
                                  # false: read the current configuration from joint_states
@@ -68,7 +83,7 @@ joint_states_timeout: 0.5        # s, (0, 60]; controller: a goal aborts when jo
 
 # --- Visualisation -----------------------------------------------------------------------------
 visualization_rate: 10.0         # Hz, (0, 100]; markers and cspace are republished at most this often, on change
-obstacle_height: 0.3             # m, (0, 100]; height of the obstacle cylinders
+obstacle_height: 0.3             # m, (0, 100]; drawn height of full-height obstacles (a finite height is drawn as it is)
 max_obstacle_markers: 2000       # cylinders drawn, [0, 10000]; beyond it the ones nearest to the base are
                                  # drawn and a text marker says how many are not
 arm_height: 0.3                  # m, height of the link plane in the markers (the URDF's joint 1 height)

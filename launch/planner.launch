@@ -7,6 +7,7 @@
   <arg name="execution" default="" doc="move_to back end: simulated | controller | none; empty = from execute"/>
   <arg name="command" default="command" doc="controller back end: the joint_trajectory_controller's command topic"/>
   <arg name="initial_configuration_deg" default="[0.0, 0.0]" doc="simulated start configuration, deg"/>
+  <arg name="third_axis" default="false" doc="plan the Z axis too (config/mr_401_600_third_axis.yaml); needs execute false"/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(find scara_planner)/rviz/scara_planner.rviz"/>
   <arg name="output" default="screen"/>
@@ -15,6 +16,7 @@
 
   <node pkg="scara_planner" type="planner_node" name="scara_planner" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(arg third_axis)" command="load" file="$(find scara_planner)/config/mr_401_600_third_axis.yaml"/>
     <param name="execute" value="$(arg execute)"/>
     <param name="execution" type="str" value="$(arg execution)"/>
     <remap from="command" to="$(arg command)"/>

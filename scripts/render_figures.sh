@@ -4,7 +4,8 @@
 # the start pose, the SVG is the animation) and reference_index.png (headless Chromium
 # screenshot of index.html); and those of the pick-and-place workcell
 # (test/scenarios/workcell/pick_place_cell.yaml): workcell_{cspace,workspace}.svg / .png and
-# workcell_index.png.
+# workcell_index.png; and the side view of the standard SCARA cycle
+# (test/scenarios/third_axis/standard_cycle.yaml): third_axis_side.svg / .png.
 # Usage: scripts/render_figures.sh [BUILD_DIR]   (default build/figures; configured and built
 #        here with the tools only, -j2)
 set -euo pipefail
@@ -40,4 +41,8 @@ for f in cspace workspace; do
   if command -v rsvg-convert >/dev/null; then rsvg-convert "$out/workcell/$f.svg" -o "$images/workcell_$f.png"; fi
 done
 "$root/scripts/screenshot_index.sh" "$out/workcell" "$images/workcell_index.png" 1900,1250 >/dev/null
-ls -1 "$images"/reference_* "$images"/workcell_*
+# The third axis: the side view of the standard cycle (25 mm up, 305 mm across, 25 mm down).
+"$build/scara_plan" "$root/test/scenarios/third_axis/standard_cycle.yaml" --plot "$out/cycle" >/dev/null
+cp "$out/cycle/side.svg" "$images/third_axis_side.svg"
+if command -v rsvg-convert >/dev/null; then rsvg-convert "$out/cycle/side.svg" -o "$images/third_axis_side.png"; fi
+ls -1 "$images"/reference_* "$images"/workcell_* "$images"/third_axis_*

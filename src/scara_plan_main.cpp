@@ -18,7 +18,8 @@ const char* kUsage =
     "  obstacles (0.35, 0.40, r 0.08) and (0.20, -0.42, r 0.06), cell 1 -> cell 1600).\n"
     "  --search picks the grid search (default auto: jump points where they apply, else A*;\n"
     "  both give the optimal grid cost).\n"
-    "  --plot DIR writes cspace.svg, workspace.svg, motion.svg and index.html into DIR.\n"
+    "  --plot DIR writes cspace.svg, workspace.svg, motion.svg, index.html and, for a scenario\n"
+    "  with a Z axis (robot.z_stroke), side.svg into DIR.\n"
     "  Exit code: 0 path found, 1 no path, 2 invalid input.\n";
 
 int usageError(const std::string& what) {

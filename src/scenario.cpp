@@ -67,6 +67,20 @@ std::string text(const YAML::Node& n, const std::string& key) {
   return n.Scalar();
 }
 
+/// An obstacle's `height` (metres): a number >= 0, or .inf for a full-height obstacle.
+double height(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) fail(n, key, "expected a number");
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number, got '" + n.Scalar() + "'");
+  if (std::isnan(v) || v < 0.0) fail(n, key, "must be a height >= 0 m (.inf for full height)");
+  return v;
+}
+
+/// The key names a third-axis quantity but the file has no robot.z_stroke.
+[[noreturn]] void needsStroke(const YAML::Node& n, const std::string& key) {
+  fail(n, key, "needs robot.z_stroke (without the third axis the scenario is planar and every obstacle is full height)");
+}
+
 /// A point [x, y] in metres, each coordinate within kMaxCoordinate.
 Point2 point(const YAML::Node& n, const std::string& key) {
   const auto p = pair(n, key);
@@ -114,11 +128,12 @@ Shape readPolygon(const YAML::Node& list, const std::string& key, ShapeKind kind
 }
 
 /// One entry of `obstacles`: a circle {x, y, radius}, {polygon: [[x, y], ...]} or
-/// {box: {center: [x, y], size: [w, h], yaw_deg: a}}.
+/// {box: {center: [x, y], size: [w, h], yaw_deg: a}}; any of them with a `height` (read by the
+/// caller).
 Shape readObstacle(const YAML::Node& o, const std::string& key, ObstacleForm* form) {
   const char* kForms = "expected a circle {x, y, radius}, {polygon: [[x, y], ...]} or {box: {center, size, yaw_deg}}";
   if (!o.IsMap()) fail(o, key, kForms);
-  checkKeys(o, key, {"x", "y", "radius", "polygon", "box"});
+  checkKeys(o, key, {"x", "y", "radius", "polygon", "box", "height"});
   const bool circle = o["x"] || o["y"] || o["radius"];
   const int forms = (circle ? 1 : 0) + (o["polygon"] ? 1 : 0) + (o["box"] ? 1 : 0);
   if (forms == 0) fail(o, key, kForms);
@@ -164,10 +179,11 @@ Scenario parseRoot(const YAML::Node& root) {
   Scenario s;
   if (!root || root.IsNull()) throw ParseError{1, "empty document"};
   checkKeys(root, "", {"robot", "grid", "obstacles", "keep_in", "start_deg", "goal_deg", "goal_xy", "elbow", "clearance",
-                       "limits", "cost", "sample_period_s"});
+                       "limits", "cost", "sample_period_s", "start_z", "goal_z"});
 
   const YAML::Node robot = require(root, "", "robot");
-  checkKeys(robot, "robot", {"link_lengths", "link_radii", "joint_limits_deg"});
+  checkKeys(robot, "robot", {"link_lengths", "link_radii", "joint_limits_deg", "arm_bottom_z", "z_stroke", "tool_radius"});
+  const bool has_stroke = static_cast<bool>(robot["z_stroke"]);
   const auto lengths = pair(require(robot, "robot", "link_lengths"), "robot.link_lengths");
   for (int i = 0; i < 2; ++i) {
     if (!(lengths[i] > 0.0)) fail(robot["link_lengths"], "robot.link_lengths", "lengths must be > 0");
@@ -228,8 +244,13 @@ Scenario parseRoot(const YAML::Node& root) {
     fail(obstacles, "obstacles", "more than " + std::to_string(kMaxObstacles) + " obstacles (the fence counts as one)");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     ObstacleForm form = ObstacleForm::kCircle;
-    s.obstacles.push_back(readObstacle(obstacles[i], "obstacles[" + std::to_string(i) + "]", &form));
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    s.obstacles.push_back(readObstacle(obstacles[i], key, &form));
     s.obstacle_forms.push_back(form);
+    if (const YAML::Node h = obstacles[i]["height"]) {
+      if (!has_stroke) needsStroke(h, key + ".height");
+      s.obstacles.back().height = height(h, key + ".height");
+    }
   }
   if (root["keep_in"]) s.keep_in = readPolygon(root["keep_in"], "keep_in", ShapeKind::kKeepIn);
 
@@ -259,7 +280,8 @@ Scenario parseRoot(const YAML::Node& root) {
   }
   if (root["limits"]) {
     const YAML::Node l = root["limits"];
-    checkKeys(l, "limits", {"max_velocity_deg_s", "max_acceleration_deg_s2", "max_jerk_deg_s3"});
+    checkKeys(l, "limits", {"max_velocity_deg_s", "max_acceleration_deg_s2", "max_jerk_deg_s3", "z_max_velocity_m_s",
+                            "z_max_acceleration_m_s2", "z_max_jerk_m_s3"});
     MotionLimits m;
     const auto v = positivePair(require(l, "limits", "max_velocity_deg_s"), "limits.max_velocity_deg_s");
     const auto a = positivePair(require(l, "limits", "max_acceleration_deg_s2"), "limits.max_acceleration_deg_s2");
@@ -271,7 +293,58 @@ Scenario parseRoot(const YAML::Node& root) {
       const auto j = positivePair(l["max_jerk_deg_s3"], "limits.max_jerk_deg_s3");
       m.max_jerk = std::array<double, 2>{degToRad(j[0]), degToRad(j[1])};
     }
+    AxisLimits z = defaultZLimits();
+    bool any_z = false;
+    for (auto [name, value] : {std::pair<const char*, double*>{"z_max_velocity_m_s", &z.velocity},
+                               {"z_max_acceleration_m_s2", &z.acceleration},
+                               {"z_max_jerk_m_s3", &z.jerk}}) {
+      const YAML::Node n = l[name];
+      if (!n) continue;
+      const std::string key = std::string("limits.") + name;
+      if (!has_stroke) needsStroke(n, key);
+      *value = number(n, key);
+      if (!(*value > 0.0)) fail(n, key, "must be > 0");
+      any_z = true;
+    }
+    if (any_z) m.z = z;
     s.limits = m;
+  }
+  if (!has_stroke) {
+    for (const char* k : {"arm_bottom_z", "tool_radius"})
+      if (robot[k]) needsStroke(robot[k], std::string("robot.") + k);
+    for (const char* k : {"start_z", "goal_z"})
+      if (root[k]) needsStroke(root[k], k);
+  } else {
+    ZAxisSpec z;
+    const auto stroke = pair(robot["z_stroke"], "robot.z_stroke");
+    z.axis.z_min = stroke[0];
+    z.axis.z_max = stroke[1];
+    if (!robot["arm_bottom_z"]) fail(robot, "robot.arm_bottom_z", "missing (required with robot.z_stroke)");
+    z.axis.arm_bottom_z = number(robot["arm_bottom_z"], "robot.arm_bottom_z");
+    z.axis.tool_radius = robot["tool_radius"] ? number(robot["tool_radius"], "robot.tool_radius") : 0.0;
+    for (const char* k : {"start_z", "goal_z"})
+      if (!root[k]) fail(root, k, "missing (required with robot.z_stroke)");
+    z.start_z = number(root["start_z"], "start_z");
+    z.goal_z = number(root["goal_z"], "goal_z");
+    const AxisLimits z_limits = s.limits && s.limits->z ? *s.limits->z : defaultZLimits();
+    // The core's check, so that the CLI and the node reject the same set-ups with the same words.
+    const ThirdAxisError e = validate(z.axis, z.start_z, z.goal_z, z_limits);
+    if (e != ThirdAxisError::kNone) {
+      // (YAML::Node assignment rebinds the tree, so the node is picked by a function.)
+      auto at = [&]() -> YAML::Node {
+        switch (e) {
+          case ThirdAxisError::kArmBottom: return robot["arm_bottom_z"];
+          case ThirdAxisError::kStroke:
+          case ThirdAxisError::kStrokeAboveArm: return robot["z_stroke"];
+          case ThirdAxisError::kToolRadius: return robot["tool_radius"];
+          case ThirdAxisError::kStartZ: return root["start_z"];
+          case ThirdAxisError::kGoalZ: return root["goal_z"];
+          default: return root["limits"] ? root["limits"] : root;
+        }
+      };
+      fail(at(), keyOf(e), toString(e));
+    }
+    s.z_axis = z;
   }
   if (root["cost"]) {
     const std::string c = text(root["cost"], "cost");

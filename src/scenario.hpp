@@ -1,5 +1,6 @@
 // Scenario files (YAML, see doc/scenario_format.md): a robot, a grid step, obstacles (circles,
-// polygons, boxes), an optional keep-in fence, a start and a goal. Reading is strict: unknown
+// polygons, boxes, each optionally with a height), an optional keep-in fence, a start and a goal,
+// and optionally the third axis (a Z stroke, the tool, start and goal heights). Reading is strict: unknown
 // keys, missing keys, invalid shapes and non-finite, negative or inconsistent values are errors
 // that name the key and the line; nothing is repaired.
 #pragma once
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "scara_planner/scara_planner.hpp"
+#include "scara_planner/third_axis.hpp"
 
 namespace scara_planner {
 
@@ -25,13 +27,26 @@ struct MotionLimits {
   std::array<double, 2> max_velocity{0.0, 0.0};      ///< rad/s
   std::array<double, 2> max_acceleration{0.0, 0.0};  ///< rad/s^2
   std::optional<std::array<double, 2>> max_jerk;     ///< rad/s^3
+  /// Z-axis limits (m/s, m/s^2, m/s^3) when any of limits.z_max_* is given; the keys not given
+  /// hold defaultZLimits()'s values.
+  std::optional<AxisLimits> z;
+};
+
+/// The third axis of a scenario: robot.arm_bottom_z, robot.z_stroke, robot.tool_radius (in
+/// `axis`) and the tool's lowest point at the start and the goal (metres). Present iff the file
+/// gives robot.z_stroke; validate(axis, start_z, goal_z, z limits) holds for it.
+struct ZAxisSpec {
+  ThirdAxis axis;
+  double start_z = 0.0;
+  double goal_z = 0.0;
 };
 
 struct Scenario {
   std::string name;                 ///< file name or "reference"
   Robot robot;                      ///< radians, metres
   std::array<double, 2> step{0.0, 0.0};  ///< radians
-  /// The `obstacles` list in file order: circles and polygons (boxes as 4-vertex polygons).
+  /// The `obstacles` list in file order: circles and polygons (boxes as 4-vertex polygons);
+  /// Shape::height is the entry's `height` (+inf, full height, when not given).
   std::vector<Shape> obstacles;
   /// How each entry of `obstacles` was written; an index without an entry here (a scenario
   /// built in code) counts as a circle or a polygon by its shape's kind.
@@ -43,6 +58,7 @@ struct Scenario {
   ElbowPreference elbow = ElbowPreference::kAuto;
   double clearance = 0.0;           ///< metres
   std::optional<MotionLimits> limits;
+  std::optional<ZAxisSpec> z_axis;  ///< robot.z_stroke and the keys that go with it
   CostModel cost = CostModel::kJointDistance;
   double sample_period_s = 0.004;
 };

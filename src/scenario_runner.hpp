@@ -1,6 +1,7 @@
 // Runs one scenario through the core (C-space, search, path, shortening, blending, timing)
 // and keeps everything a report, a picture or a benchmark needs, with the wall-clock time of
-// each phase. The clocks live here, outside the core.
+// each phase. A scenario with a third axis (robot.z_stroke) or jerk limits runs through
+// planThirdAxis instead (jerk-limited timing, Z schedule). The clocks live here, outside the core.
 #pragma once
 
 #include <chrono>
@@ -13,7 +14,9 @@
 
 #include "scara_planner/astar.hpp"  // StopPredicate
 #include "scara_planner/clearance.hpp"  // MapCollisionChecker
+#include "scara_planner/jerk.hpp"
 #include "scara_planner/shortcut.hpp"
+#include "scara_planner/third_axis.hpp"
 #include "scara_planner/trajectory.hpp"
 #include "scenario.hpp"
 
@@ -230,6 +233,22 @@ CartesianGoalChoice chooseCartesianGoals(const Robot& robot, const Map& map, con
   return out;
 }
 
+/// A run through planThirdAxis: a scenario with robot.z_stroke, or jerk limits without one (then
+/// a planar axis: no stroke, every obstacle full height, links only; `has_z` false).
+struct ThirdAxisRun {
+  bool has_z = false;           ///< the scenario has a Z axis (z fields in the output)
+  ThirdAxis axis;               ///< the planar run's: arm_bottom_z 0, stroke [0, 0], no tool
+  double start_z = 0.0, goal_z = 0.0;  ///< metres
+  JerkLimits jerk_limits;       ///< radians based
+  bool default_jerk = true;     ///< no limits.max_jerk_deg_s3: JerkLimits{} (velocity and
+                                ///< acceleration still from the scenario's limits when given)
+  AxisLimits z_limits = defaultZLimits();  ///< m/s, m/s^2, m/s^3
+  bool default_z_limits = true;  ///< no limits.z_max_* key
+  ThirdAxisResult result;       ///< the chosen goal's (levels, path, intervals, motion)
+  std::vector<AxisState> samples;  ///< every sample_period_s of result.motion, the last at its end
+  // The lower bounds are the core's: result.bounds (timeBounds on the chosen shortened route).
+};
+
 struct RunReport {
   Scenario scenario;
   RunOptions options;
@@ -258,11 +277,21 @@ struct RunReport {
   ClearanceResult clearance;        ///< actual minimum clearance along trajectory.path()
   double clearance_time_s = 0.0;    ///< when it occurs
   std::vector<ElbowFlip> elbow_flips;
+
+  /// Present for a run through planThirdAxis; then `trajectory` is empty, `samples` are the
+  /// joints of third_axis->samples, `smoothed_path` is the shortened route and the clearance
+  /// and elbow flips are those of the jerk-limited motion.
+  std::optional<ThirdAxisRun> third_axis;
 };
 
+/// Seconds of the run's motion: the trajectory's, or the third-axis motion's.
+inline double motionDuration(const RunReport& r) {
+  return r.third_axis ? r.third_axis->result.motion.duration() : r.trajectory.duration();
+}
+
 /// Plans the scenario: grid path, shortened path, blended path, timed trajectory and samples.
-/// Never throws on bad scenario values: they come back as statuses (jerk limits are rejected
-/// with kInvalidArgument: the trajectory layer enforces velocity and acceleration only).
+/// Never throws on bad scenario values: they come back as statuses. With robot.z_stroke or
+/// limits.max_jerk_deg_s3 the run goes through planThirdAxis (see ThirdAxisRun).
 RunReport runScenario(const Scenario& scenario, const RunOptions& options);
 
 /// Most trajectory samples a run produces; more is kCapacityExceeded (raise sample_period_s).

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- SCARA MR-401-600, the reference arm: column (base_link), upper arm L1 = 0.35 m, forearm
      L2 = 0.25 m, both revolute about Z and limited to +-120 deg, and at the forearm's end the
-     vertical axis (quill, held fixed: the planner works in the horizontal plane) with the tool.
-     Keep link lengths and limits equal to config/mr_401_600.yaml. Plain URDF (no xacro in Debian). -->
+     vertical axis (quill_joint, prismatic: the planner's Z joint with z_stroke) with the tool.
+     Keep link lengths, limits, arm_bottom_z, z_stroke and tool_radius equal to config/mr_401_600*.yaml. Plain URDF (no xacro in Debian). -->
 <robot name="mr_401_600">
   <material name="column"><color rgba="0.35 0.35 0.38 1"/></material>
   <material name="arm"><color rgba="0.95 0.6 0.1 1"/></material>
@@ -69,40 +69,43 @@
     </collision>
   </link>
 
-  <!-- The vertical axis (joint 3 of the real arm), fixed here at mid stroke. -->
-  <joint name="quill_joint" type="fixed">
+  <!-- The vertical axis (joint 3 of the real arm): a prismatic quill at the forearm's end. Its
+       position is the height of the tool's lowest point above the base plane (the planner's z,
+       limits = z_stroke [0, 0.2] m of config/mr_401_600_third_axis.yaml); the quill link's frame
+       is that lowest point. The forearm's underside is at 0.23 m (arm_bottom_z). -->
+  <joint name="quill_joint" type="prismatic">
     <parent link="forearm"/>
     <child link="quill"/>
-    <origin xyz="0.25 0 0"/>
+    <origin xyz="0.25 0 -0.25"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="0.0" upper="0.2" effort="100" velocity="1.0"/>
   </joint>
 
   <link name="quill">
     <visual>
-      <origin xyz="0 0 -0.05"/>
-      <geometry><cylinder radius="0.012" length="0.2"/></geometry>
+      <origin xyz="0 0 0.34"/>
+      <geometry><cylinder radius="0.012" length="0.22"/></geometry>
       <material name="steel"/>
     </visual>
-    <collision>
-      <origin xyz="0 0 -0.05"/>
-      <geometry><cylinder radius="0.012" length="0.2"/></geometry>
-    </collision>
   </link>
 
+  <!-- The tool (tool_radius 0.01 m): a vertical cylinder on the tip axis from its lowest point up
+       to the arm's underside when the quill is at 0. -->
   <joint name="tool_joint" type="fixed">
     <parent link="quill"/>
     <child link="tool"/>
-    <origin xyz="0 0 -0.15"/>
+    <origin xyz="0 0 0"/>
   </joint>
 
   <link name="tool">
     <visual>
-      <origin xyz="0 0 -0.01"/>
-      <geometry><cylinder radius="0.02" length="0.02"/></geometry>
+      <origin xyz="0 0 0.115"/>
+      <geometry><cylinder radius="0.01" length="0.23"/></geometry>
       <material name="steel"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.01"/>
-      <geometry><cylinder radius="0.02" length="0.02"/></geometry>
+      <origin xyz="0 0 0.115"/>
+      <geometry><cylinder radius="0.01" length="0.23"/></geometry>
     </collision>
   </link>
 </robot>

@@ -295,8 +295,11 @@ struct ZMotion {
   Derivatives evaluate(double t) const {
     const Derivatives r = rise.evaluate(t - rise_start), d = descend.evaluate(t - descend_start);
     Derivatives z;
+    if (t >= end()) {  // at rest at the goal, exactly
+      z.x = goal_z;
+      return z;
+    }
     z.x = start_z + r.x - d.x;
-    if (t >= end()) z.x = goal_z;
     z.v = r.v - d.v;
     z.a = r.a - d.a;
     z.j = r.j - d.j;

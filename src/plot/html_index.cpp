@@ -1,8 +1,12 @@
 #include "plot/html_index.hpp"
 
+#include <iterator>
+#include <vector>
+
 #include "plot/cspace_plot.hpp"
 #include "plot/figure_common.hpp"
 #include "plot/motion_plot.hpp"
+#include "plot/side_plot.hpp"
 #include "plot/workspace_plot.hpp"
 #include "plot/svg_writer.hpp"
 
@@ -45,7 +49,13 @@ std::string indexHtml(const PlotData& d) {
        "obstacle's closest approach, the tightest pose in red."},
       {"motion.svg", motionSize(d), "Motion: the arm following the timeline (SMIL animation, loops)."},
   };
-  for (const Fig& f : figs) {
+  std::vector<Fig> all_figs(std::begin(figs), std::end(figs));
+  if (d.side.present)
+    all_figs.push_back(Fig{"side.svg", sideSize(d),
+                        "Side view: the tool's lowest point z against time (green), the obstacles the tool passes "
+                        "over as bars to their tops over the time it may be above them, the stroke dashed and the "
+                        "links' underside solid; XY starts and ends at the dotted blue lines."});
+  for (const Fig& f : all_figs) {
     h += "<figure><object type=\"image/svg+xml\" data=\"" + std::string(f.file) + "\" width=\"" + num(kScale * f.size.first, 0) +
          "\" height=\"" + num(kScale * f.size.second, 0) + "\"><a href=\"" + f.file + "\">" + f.file + "</a></object>";
     h += "<figcaption style=\"max-width:" + num(kScale * f.size.first, 0) + "px\">" + xmlEscape(f.caption) + " <a href=\"" + f.file + "\">open</a></figcaption></figure>\n";

@@ -87,6 +87,7 @@ void attribute(PlotData* d) {
   CSpaceOptions o;
   o.mode = d->mode;
   o.clearance = d->clearance;
+  o.link_underside_z = d->link_underside_z;
   if (map.configure(d->robot, d->grid, o) != Status::kOk) return;
   const double reach = d->robot.reach() + std::max(d->robot.link_radius[0], d->robot.link_radius[1]) + d->clearance;
   d->attribution.resize(d->obstacles.size());
@@ -189,6 +190,7 @@ void findApproaches(PlotData* d) {
     const Point2 ends[3] = {Point2::Zero(), pose.elbow, pose.tip};
     for (std::size_t k = 0; k < d->obstacles.size(); ++k) {
       const Shape& shape = d->obstacles[k];
+      if (shape.height <= d->link_underside_z) continue;  // the links pass over it
       for (int link = 0; link < 2; ++link) {
         // The report's measure (surface of the link to the forbidden region; negative inside).
         const double dist = linkMargin(shape, pose, link, d->robot.link_radius[link]);
@@ -293,7 +295,38 @@ void fillNumbers(PlotData* d, const RunReport& r) {
                              fmt("%.2f", radToDeg(polylineLength(d->smoothed))) + " deg; " +
                              std::to_string(r.blend_stats.blended) + " of " + std::to_string(r.blend_stats.corners) +
                              " corners blended");
-  if (d->timeline_is_trajectory)
+  if (d->timeline_is_trajectory && r.third_axis) {
+    const ThirdAxisRun& ta = *r.third_axis;
+    const JerkLimits& l = ta.jerk_limits;
+    add("trajectory", fmt("%.3f", motionDuration(r)) + " s jerk-limited, " + std::to_string(r.samples.size()) +
+                          " samples every " + fmt("%.4g", 1000.0 * r.scenario.sample_period_s) + " ms, limits v " +
+                          fmt("%.0f", radToDeg(l.max_velocity[0])) + " / " + fmt("%.0f", radToDeg(l.max_velocity[1])) +
+                          " deg/s, a " + fmt("%.0f", radToDeg(l.max_acceleration[0])) + " / " +
+                          fmt("%.0f", radToDeg(l.max_acceleration[1])) + " deg/s^2, j " +
+                          fmt("%.0f", radToDeg(l.max_jerk[0])) + " / " + fmt("%.0f", radToDeg(l.max_jerk[1])) +
+                          " deg/s^3");
+    const TimeBounds& tb = ta.result.bounds;
+    add("lower bounds", "acceleration-limited layer " +
+                            (std::isfinite(tb.accel_limited) ? fmt("%.3f", tb.accel_limited) + " s" : std::string("failed")) +
+                            ", rest to rest J1 " + fmt("%.3f", tb.joint_rest_to_rest[0]) + " s, J2 " +
+                            fmt("%.3f", tb.joint_rest_to_rest[1]) + " s" +
+                            (ta.has_z ? ", Z " + fmt("%.3f", tb.z_rest_to_rest) + " s" : std::string()));
+    if (ta.has_z) {
+      const ZMotion& z = ta.result.motion.z;
+      add("z profile", "peak " + fmt("%.1f", 1000.0 * z.peak) + " mm, rises " + fmt("%.3f", z.rise_start) + " - " +
+                           fmt("%.3f", z.rise_start + z.rise.duration()) + " s, descends " +
+                           fmt("%.3f", z.descend_start) + " - " + fmt("%.3f", z.descend_start + z.descend.duration()) +
+                           " s, XY from " + fmt("%.3f", ta.result.motion.xy_start) + " s");
+      std::string levels;
+      for (std::size_t i = 0; i < ta.result.levels.size(); ++i) {
+        const LevelResult& lv = ta.result.levels[i];
+        levels += (i ? "; " : "") + fmt("%.1f", 1000.0 * lv.level) + " mm " +
+                  (lv.status == Status::kOk ? fmt("%.3f", lv.duration) + " s" : std::string(toKey(lv.status))) +
+                  (i == ta.result.chosen ? " (chosen)" : "");
+      }
+      add("levels tried", levels);
+    }
+  } else if (d->timeline_is_trajectory)
     add("trajectory", fmt("%.3f", r.trajectory.duration()) + " s, " + std::to_string(r.samples.size()) +
                           " samples every " + fmt("%.4g", 1000.0 * r.scenario.sample_period_s) + " ms, " +
                           (r.default_limits ? "default" : "scenario") + " limits (v " +
@@ -325,6 +358,8 @@ void fillNumbers(PlotData* d, const RunReport& r) {
 
 }  // namespace
 
+static std::string outlineDescription(const PlotData& d, std::size_t k);
+
 std::string obstacleLabel(const PlotData& d, std::size_t k) {
   if (isFence(d, k)) return "fence";
   return "K" + std::to_string(k + 1);
@@ -332,6 +367,12 @@ std::string obstacleLabel(const PlotData& d, std::size_t k) {
 
 std::string obstacleDescription(const PlotData& d, std::size_t k) {
   if (k >= d.obstacles.size()) return "";
+  const double h = d.obstacles[k].height;
+  if (std::isfinite(h)) return outlineDescription(d, k) + ", height " + fmt("%.4g", 1000.0 * h) + " mm";
+  return outlineDescription(d, k);
+}
+
+static std::string outlineDescription(const PlotData& d, std::size_t k) {
   const Shape& s = d.obstacles[k];
   const std::string kind = k < d.obstacle_kinds.size() ? d.obstacle_kinds[k] : toString(s.kind);
   auto g = [](double v) { return fmt("%.4g", v); };
@@ -394,6 +435,33 @@ PlotData plotDataFrom(const RunReport& r) {
     d.report_clearance_q = r.clearance.min.q;
   }
 
+  if (r.third_axis) d.link_underside_z = r.third_axis->axis.arm_bottom_z;
+  if (r.third_axis && r.third_axis->has_z && r.status == Status::kOk) {
+    const ThirdAxisRun& ta = *r.third_axis;
+    const AxisMotion<>& m = ta.result.motion;
+    SideView& sv = d.side;
+    sv.present = true;
+    sv.arm_bottom_z = ta.axis.arm_bottom_z;
+    sv.z_min = ta.axis.z_min;
+    sv.z_max = ta.axis.z_max;
+    sv.tool_radius = ta.axis.tool_radius;
+    sv.peak = m.z.peak;
+    sv.xy_start = m.xy_start;
+    sv.xy_end = m.xy_start + m.xy.duration();
+    sv.duration = m.duration();
+    double length = 0.0;
+    Point2 last = forwardKinematics(d.robot, ta.samples.empty() ? d.start : ta.samples.front().joints.q).tip;
+    for (const AxisState& x : ta.samples) {
+      const Point2 tip = forwardKinematics(d.robot, x.joints.q).tip;
+      length += (tip - last).norm();
+      last = tip;
+      sv.z.emplace_back(x.joints.t, x.z.x);
+      sv.path_m.push_back(length);
+    }
+    for (const HeightInterval& h : ta.result.intervals)
+      sv.bands.push_back(HeightBand{m.xy_start + h.t_begin, m.xy_start + h.t_end, h.height, h.obstacle});
+  }
+
   attribute(&d);
   if (d.timeline.empty()) buildTimeline(&d);
   findApproaches(&d);
@@ -405,6 +473,17 @@ PlotData plotDataFrom(const RunReport& r) {
   }
   fillNumbers(&d, r);
   return d;
+}
+
+double SideView::pathAt(double t) const {
+  if (z.empty()) return 0.0;
+  if (t <= z.front().first) return path_m.front();
+  if (t >= z.back().first) return path_m.back();
+  const auto it = std::upper_bound(z.begin(), z.end(), t, [](double v, const std::pair<double, double>& p) { return v < p.first; });
+  const std::size_t i = static_cast<std::size_t>(it - z.begin());
+  const double t0 = z[i - 1].first, t1 = z[i].first;
+  const double f = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+  return path_m[i - 1] + f * (path_m[i] - path_m[i - 1]);
 }
 
 JointVector poseAt(const PlotData& d, double t) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,34 @@ struct Approach {
   Point2 on_obstacle{0.0, 0.0};  ///< closest point of the obstacle's boundary
 };
 
+/// An obstacle the tool passes over: while the motion time is in [t_begin, t_end] the tool may
+/// be over obstacle `obstacle`, whose top is at `height` (metres).
+struct HeightBand {
+  double t_begin = 0.0;
+  double t_end = 0.0;
+  double height = 0.0;
+  std::size_t obstacle = 0;
+};
+
+
+/// What the side view draws (present for a run with a Z axis): the tool's lowest point over
+/// time, the obstacles under the route, the stroke and the links' underside (metres, seconds).
+struct SideView {
+  bool present = false;
+  double arm_bottom_z = 0.0;
+  double z_min = 0.0, z_max = 0.0;
+  double tool_radius = 0.0;
+  double peak = 0.0;
+  double xy_start = 0.0, xy_end = 0.0;  ///< when the XY motion starts and ends
+  double duration = 0.0;
+  std::vector<std::pair<double, double>> z;  ///< (t, z) of the trajectory samples
+  /// Parallel to z: the tip's path length in the plane from the start to each sample (m).
+  std::vector<double> path_m;
+  std::vector<HeightBand> bands;             ///< in motion time
+  /// The tip's path length at time t (m), interpolated between the samples.
+  double pathAt(double t) const;
+};
+
 struct PlotData {
   std::string name;
   Status status = Status::kNotConfigured;
@@ -68,6 +97,9 @@ struct PlotData {
   /// What the planner was given (plannerShapes of the scenario): the obstacles in file order
   /// (K1, K2, ...), then the keep-in fence when there is one (labelled "fence").
   std::vector<Shape> obstacles;
+  /// Obstacles no taller than this pass under the links (the third axis's arm_bottom_z; -inf
+  /// for a planar run): they block no cells and have no closest approach to the links.
+  double link_underside_z = -std::numeric_limits<double>::infinity();
   /// Parallel to obstacles: "circle", "polygon", "box" or "keep_in" (how the file wrote it).
   std::vector<std::string> obstacle_kinds;
 
@@ -116,6 +148,8 @@ struct PlotData {
   /// trajectory, otherwise found on the timeline.
   std::vector<TimedPose> elbow_flips;
 
+  SideView side;  ///< the third axis (side.present false for a planar run)
+
   /// Rows of the numbers table in index.html (label, value), in order.
   std::vector<std::pair<std::string, std::string>> numbers;
 };
@@ -128,7 +162,8 @@ constexpr std::size_t kMaxAttributionWork = 20000000;
 std::string obstacleLabel(const PlotData& d, std::size_t k);
 
 /// One line on obstacle k: "circle (0.35, 0.4) r 0.08", "polygon, 5 vertices",
-/// "box 0.12 x 0.6 at (0.47, -0.05), yaw 0 deg" (metres), "keep-in fence, 4 vertices".
+/// "box 0.12 x 0.6 at (0.47, -0.05), yaw 0 deg" (metres), "keep-in fence, 4 vertices"; an
+/// obstacle with a height adds ", height 30 mm".
 std::string obstacleDescription(const PlotData& d, std::size_t k);
 
 /// Is obstacle k the keep-in fence?

@@ -10,6 +10,7 @@
 #include "plot/html_index.hpp"
 #include "plot/motion_plot.hpp"
 #include "plot/plot_data.hpp"
+#include "plot/side_plot.hpp"
 #include "plot/workspace_plot.hpp"
 #include "scenario_runner.hpp"
 
@@ -42,6 +43,7 @@ bool writePlots(const RunReport& report, const std::string& dir, std::string* er
   return writeFile(base / "cspace.svg", plot::cspaceSvg(d), error) &&
          writeFile(base / "workspace.svg", plot::workspaceSvg(d), error) &&
          writeFile(base / "motion.svg", plot::motionSvg(d), error) &&
+         (!d.side.present || writeFile(base / "side.svg", plot::sideSvg(d), error)) &&
          writeFile(base / "index.html", plot::indexHtml(d), error);
 }
 

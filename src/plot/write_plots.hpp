@@ -1,5 +1,5 @@
-// The one entry point the CLI calls: writes cspace.svg, workspace.svg, motion.svg and
-// index.html for a run into a directory (created when missing).
+// The one entry point the CLI calls: writes cspace.svg, workspace.svg, motion.svg, side.svg
+// (runs with a Z axis) and index.html for a run into a directory (created when missing).
 #pragma once
 
 #include <string>

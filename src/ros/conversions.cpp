@@ -1,6 +1,7 @@
 #include "conversions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace scara_planner_ros {
@@ -92,9 +93,33 @@ sp::Status circlesFromMessage(const scara_planner::CircleObstacles& msg, const P
                " m and a finite radius >= 0";
       return sp::Status::kInvalidObstacle;
     }
+    double h = 0.0;
+    if (!heightFromMessage(c.height, "circle " + std::to_string(i), &h, error)) return sp::Status::kInvalidObstacle;
     circles.push_back(circle);
   }
   out->swap(circles);
+  return sp::Status::kOk;
+}
+
+bool heightFromMessage(double height, const std::string& what, double* out, std::string* error) {
+  if (std::isnan(height) || height < 0.0) {
+    *error = what + " height " + describe(height) +
+             " must be > 0 m (its top), or 0 or +inf for full height";
+    return false;
+  }
+  *out = height == 0.0 ? std::numeric_limits<double>::infinity() : height;
+  return true;
+}
+
+sp::Status shapesFromMessage(const scara_planner::CircleObstacles& msg, const PlanarTransform& to_base,
+                             std::size_t max_count, std::vector<sp::Shape>* out, std::string* error) {
+  std::vector<sp::CircleObstacle> circles;
+  const sp::Status s = circlesFromMessage(msg, to_base, max_count, &circles, error);
+  if (s != sp::Status::kOk) return s;
+  std::vector<sp::Shape> shapes = shapesFromCircles(circles);
+  // circlesFromMessage validated every height.
+  for (std::size_t i = 0; i < shapes.size(); ++i) (void)heightFromMessage(msg.circles[i].height, "", &shapes[i].height, error);
+  out->swap(shapes);
   return sp::Status::kOk;
 }
 
@@ -144,15 +169,16 @@ sp::Status workcellFromMessage(const scara_planner::Workcell& msg, const PlanarT
   }
   scara_planner::CircleObstacles circles_msg;
   circles_msg.circles = msg.circles;
-  std::vector<sp::CircleObstacle> circles;
-  const sp::Status s = circlesFromMessage(circles_msg, to_base, max_count, &circles, error);
+  std::vector<sp::Shape> shapes;
+  const sp::Status s = shapesFromMessage(circles_msg, to_base, max_count, &shapes, error);
   if (s != sp::Status::kOk) return s;
-  std::vector<sp::Shape> shapes = shapesFromCircles(circles);
   for (std::size_t i = 0; i < msg.polygons.size(); ++i) {
     sp::Shape shape;
-    const sp::Status p = polygonFromPoints(msg.polygons[i].vertices, "polygons[" + std::to_string(i) + "]",
-                                           sp::ShapeKind::kPolygon, to_base, &shape, error);
+    const std::string name = "polygons[" + std::to_string(i) + "]";
+    const sp::Status p = polygonFromPoints(msg.polygons[i].vertices, name, sp::ShapeKind::kPolygon, to_base, &shape,
+                                           error);
     if (p != sp::Status::kOk) return p;
+    if (!heightFromMessage(msg.polygons[i].height, name, &shape.height, error)) return sp::Status::kInvalidObstacle;
     shapes.push_back(shape);
   }
   if (!msg.keep_in.empty()) {
@@ -253,6 +279,31 @@ trajectory_msgs::JointTrajectory toMessage(const sp::TrajectoryState* states, st
     p.accelerations = {s.qdd.x(), s.qdd.y()};
     p.time_from_start = ros::Duration(s.t);
   }
+  return msg;
+}
+
+trajectory_msgs::JointTrajectory toMessage(const sp::AxisMotion<>& motion, double period, const JointNames& names,
+                                           const std::string& z_name, const std::string& frame_id) {
+  trajectory_msgs::JointTrajectory msg;
+  msg.header.frame_id = frame_id;
+  msg.joint_names = {names[0], names[1], z_name};
+  const double T = motion.duration();
+  auto add = [&msg, &motion](double t) {
+    const sp::AxisState s = sp::evaluate(motion, t);
+    trajectory_msgs::JointTrajectoryPoint p;
+    p.positions = {s.joints.q.x(), s.joints.q.y(), s.z.x};
+    p.velocities = {s.joints.qd.x(), s.joints.qd.y(), s.z.v};
+    p.accelerations = {s.joints.qdd.x(), s.joints.qdd.y(), s.z.a};
+    p.time_from_start = ros::Duration(t);
+    msg.points.push_back(std::move(p));
+  };
+  const std::size_t below = T > 0.0 ? static_cast<std::size_t>(std::ceil(T / period)) : 0;
+  msg.points.reserve(below + 1);
+  for (std::size_t k = 0; k < below; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (t < T) add(t);
+  }
+  add(T);
   return msg;
 }
 

@@ -15,6 +15,7 @@
 
 #include "messages.hpp"
 #include "scara_planner/scara_planner.hpp"
+#include "scara_planner/third_axis.hpp"
 
 namespace scara_planner_ros {
 
@@ -36,8 +37,8 @@ struct PlanarTransform {
 bool planarTransformFromMessage(const geometry_msgs::Transform& msg, PlanarTransform* out, std::string* error,
                                 double tilt_tolerance = 1e-6);
 
-/// Validates and transforms the circles of a message into the base frame. kInvalidObstacle
-/// (naming the index and the value), or kCapacityExceeded when there are more than
+/// Validates and transforms the circles of a message into the base frame (heights are checked,
+/// not returned: see shapesFromMessage). kInvalidObstacle (naming the index and the value), or kCapacityExceeded when there are more than
 /// max_count circles. *out is changed only on success.
 sp::Status circlesFromMessage(const scara_planner::CircleObstacles& msg, const PlanarTransform& to_base,
                               std::size_t max_count, std::vector<sp::CircleObstacle>* out, std::string* error);
@@ -45,11 +46,21 @@ sp::Status circlesFromMessage(const scara_planner::CircleObstacles& msg, const P
 /// The circles as core shapes, in the same order.
 std::vector<sp::Shape> shapesFromCircles(const std::vector<sp::CircleObstacle>& circles);
 
+/// An obstacle's `height` field as the core's Shape::height: 0 (the message default) and +inf
+/// mean full height (+inf), a finite value > 0 is the top (m). False, with a reason naming
+/// `what`, for a negative or NaN height.
+bool heightFromMessage(double height, const std::string& what, double* out, std::string* error);
+
+/// circlesFromMessage, as core shapes with their heights (heightFromMessage). *out is changed
+/// only on success.
+sp::Status shapesFromMessage(const scara_planner::CircleObstacles& msg, const PlanarTransform& to_base,
+                             std::size_t max_count, std::vector<sp::Shape>* out, std::string* error);
+
 /// Validates and transforms a Workcell message into the base frame: its circles, then its
 /// polygons, then the fence (when keep_in is not empty), in that order. kInvalidObstacle
 /// naming the shape and vertex ("polygons[2] vertex 3: two edges of the polygon cross"),
-/// kCapacityExceeded for more than max_count obstacles in all. *out is changed only on
-/// success.
+/// kCapacityExceeded for more than max_count obstacles in all. Heights as heightFromMessage.
+/// *out is changed only on success.
 sp::Status workcellFromMessage(const scara_planner::Workcell& msg, const PlanarTransform& to_base,
                                std::size_t max_count, std::vector<sp::Shape>* out, std::string* error);
 
@@ -81,6 +92,12 @@ std::string errorMessage(sp::Status status, const std::string& detail = std::str
 /// law is the core's (trajectory.hpp).
 trajectory_msgs::JointTrajectory toMessage(const sp::TrajectoryState* states, std::size_t count,
                                            const JointNames& names, const std::string& frame_id);
+
+/// A three-axis motion (sp::planThirdAxis) sampled with sp::evaluate every `period` s from 0,
+/// plus one point exactly at its end: joint_names = names + z_name; positions, velocities and
+/// accelerations of q1, q2 (rad) and z (m). header.stamp 0, as toMessage. `period` > 0.
+trajectory_msgs::JointTrajectory toMessage(const sp::AxisMotion<>& motion, double period, const JointNames& names,
+                                           const std::string& z_name, const std::string& frame_id);
 
 /// Where the joint-space grid is drawn in the base frame: a square `size` metres wide along q1,
 /// its lower-left corner (q1 = lower, q2 = lower) at `origin`.

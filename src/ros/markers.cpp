@@ -165,17 +165,25 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
     out.markers.insert(out.markers.end(), obstacles.begin(), obstacles.end());
   }
 
-  if (!scene.trajectory || !scene.robot || scene.trajectory->knots().empty()) return out;
-  const sp::Trajectory<>& traj = *scene.trajectory;
+  const bool three_axis = scene.motion && scene.axis;
+  if (!scene.robot) return out;
+  if (!three_axis && (!scene.trajectory || scene.trajectory->knots().empty())) return out;
+  if (three_axis && scene.motion->xy.points().size() == 0) return out;
   const sp::Robot& robot = *scene.robot;
+  // The motion as functions of time: joints, and the height of the tool's lowest point.
+  const double duration = three_axis ? scene.motion->duration() : scene.trajectory->duration();
+  auto q_at = [&](double t) {
+    return three_axis ? sp::evaluate(*scene.motion, t).joints.q : scene.trajectory->evaluate(t).q;
+  };
+  auto z_at = [&](double t) { return three_axis ? sp::evaluate(*scene.motion, t).z.x : style.arm_z; };
 
   // The arm at evenly timed poses, fading from the start to the goal.
   const int poses = std::max(2, style.arm_poses);
   auto arm = base("arm_poses", 0, visualization_msgs::Marker::LINE_LIST, frame_id, stamp);
   arm.scale.x = style.link_width;
   for (int k = 0; k < poses; ++k) {
-    const double t = traj.duration() * k / (poses - 1);
-    const sp::ArmPose pose = sp::forwardKinematics(robot, traj.evaluate(t).q);
+    const double t = duration * k / (poses - 1);
+    const sp::ArmPose pose = sp::forwardKinematics(robot, q_at(t));
     std_msgs::ColorRGBA colour;
     const float f = static_cast<float>(k) / static_cast<float>(poses - 1);
     colour.r = 0.2f * (1.0f - f);
@@ -189,10 +197,23 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
       arm.colors.push_back(colour);
       arm.colors.push_back(colour);
     }
+    if (three_axis) {
+      // The tool: a vertical cylinder on the tip axis from its lowest point up to the arm.
+      const double z = z_at(t), top = scene.axis->arm_bottom_z;
+      auto tool = base("tool", k, visualization_msgs::Marker::CYLINDER, frame_id, stamp);
+      tool.pose.position.x = pose.tip.x();
+      tool.pose.position.y = pose.tip.y();
+      tool.pose.position.z = 0.5 * (z + top);
+      tool.scale.x = tool.scale.y = std::max(2.0 * scene.axis->tool_radius, 0.005);  // a zero radius still shows
+      tool.scale.z = std::max(top - z, 0.001);
+      tool.color = colour;
+      out.markers.push_back(tool);
+    }
   }
   out.markers.push_back(arm);
 
-  // The tool-tip trace, sampled densely enough that the drawn polyline follows the arc.
+  // The tool-tip trace (at the tool's lowest point for a three-axis plan), sampled densely
+  // enough that the drawn polyline follows the arcs.
   auto trace = base("tool_trace", 0, visualization_msgs::Marker::LINE_STRIP, frame_id, stamp);
   trace.scale.x = 0.5 * style.link_width;
   trace.color.r = 1.0f;
@@ -200,8 +221,8 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
   trace.color.b = 0.0f;
   const int trace_samples = 400;
   for (int k = 0; k <= trace_samples; ++k) {
-    const double t = traj.duration() * k / trace_samples;
-    trace.points.push_back(point(sp::forwardKinematics(robot, traj.evaluate(t).q).tip, style.arm_z));
+    const double t = duration * k / trace_samples;
+    trace.points.push_back(point(sp::forwardKinematics(robot, q_at(t)).tip, z_at(t)));
   }
   out.markers.push_back(trace);
 
@@ -212,15 +233,20 @@ visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const Marker
     path.color.r = 0.1f;
     path.color.g = 0.8f;
     path.color.b = 0.2f;
-    // The blended path (lines and arcs) the trajectory follows: piece ends, arcs subdivided.
-    const sp::BlendedPath<>& bp = traj.path();
-    path.points.push_back(point(style.cspace.toDisplay(*scene.grid, bp.start()), 0.01));
-    for (std::size_t i = 0; i < bp.size(); ++i) {
-      const sp::PathPiece& piece = bp[i];
-      const int n = piece.kind == sp::PieceKind::kArc ? 16 : 1;
-      for (int k = 1; k <= n; ++k)
-        path.points.push_back(
-            point(style.cspace.toDisplay(*scene.grid, piece.position(piece.length * k / n)), 0.01));
+    auto add = [&](const sp::JointVector& q) { path.points.push_back(point(style.cspace.toDisplay(*scene.grid, q), 0.01)); };
+    if (three_axis) {
+      // The route's vertices (the short blends between them are not drawn).
+      const auto& v = scene.motion->xy.points();
+      for (std::size_t i = 0; i < v.size(); ++i) add(v[i]);
+    } else {
+      // The blended path (lines and arcs) the trajectory follows: piece ends, arcs subdivided.
+      const sp::BlendedPath<>& bp = scene.trajectory->path();
+      add(bp.start());
+      for (std::size_t i = 0; i < bp.size(); ++i) {
+        const sp::PathPiece& piece = bp[i];
+        const int n = piece.kind == sp::PieceKind::kArc ? 16 : 1;
+        for (int k = 1; k <= n; ++k) add(piece.position(piece.length * k / n));
+      }
     }
     out.markers.push_back(path);
   }

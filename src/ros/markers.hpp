@@ -32,19 +32,25 @@ struct SceneView {
   /// changed, so that a new plan does not rebuild them); their stamps are replaced.
   const std::vector<visualization_msgs::Marker>* obstacle_markers = nullptr;
   const sp::Trajectory<>* trajectory = nullptr;  ///< the core trajectory (blended path + time law)
+  /// A three-axis plan (sp::planThirdAxis), drawn instead of `trajectory` when set together
+  /// with `axis`: the arm poses, the tool at each pose (namespace "tool": a cylinder of
+  /// tool_radius from z up to arm_bottom_z), the trace of the tool's lowest point at its height.
+  const sp::AxisMotion<>* motion = nullptr;
+  const sp::ThirdAxis* axis = nullptr;
   const std::vector<std::uint32_t>* cell_ids = nullptr;
   const sp::GridGeometry* grid = nullptr;
 };
 
 /// The "obstacles" markers (ids = obstacle indices, 0-based as in the message: circles as
-/// cylinders, polygons as prisms), the fence as a closed line strip ("keep_in") and, when some
+/// cylinders, polygons as prisms, from 0 up to the obstacle's height, or obstacle_height for a
+/// full-height one), the fence as a closed line strip ("keep_in") and, when some
 /// are left out, the "obstacles_not_drawn" text.
 std::vector<visualization_msgs::Marker> obstacleMarkers(const std::vector<sp::Shape>& obstacles,
                                                         const MarkerStyle& style, const std::string& frame_id,
                                                         const ros::Time& stamp);
 
 /// A DELETEALL followed by the namespaces "obstacles" (and "keep_in", "obstacles_not_drawn"),
-/// "arm_poses", "tool_trace", "cspace_path".
+/// "arm_poses", ("tool" for a three-axis plan), "tool_trace", "cspace_path".
 visualization_msgs::MarkerArray makeMarkers(const SceneView& scene, const MarkerStyle& style,
                                             const std::string& frame_id, const ros::Time& stamp);
 

@@ -123,6 +123,86 @@ bool shapeLess(const sp::Shape& a, const sp::Shape& b) {
   return false;
 }
 
+/// Plans each IK solution of choice.to_plan with plan(q) and keeps the fastest (duration(o));
+/// without any success the first failure. planning_time is summed over all; note names the
+/// solution taken and, with several, each one's duration or failure.
+template <typename Outcome, typename PlanOne, typename Duration>
+Outcome fastestSolution(const sp::CartesianGoalChoice& choice, PlanOne plan, Duration duration,
+                        sp::JointVector* goal_q) {
+  Outcome out;
+  bool have = false;
+  double total_time = 0.0;
+  std::string durations;
+  for (std::size_t i : choice.to_plan) {
+    const sp::GoalCandidate& c = choice.candidates[i];
+    Outcome o = plan(c.q);
+    total_time += o.planning_time;
+    durations += std::string(", ") + sp::toString(c.elbow) + " " +
+                 (o.status == sp::Status::kOk ? str(duration(o)) + " s" : sp::toKey(o.status));
+    if (o.status == sp::Status::kOk && (!have || duration(o) < duration(out))) {
+      out = std::move(o);
+      if (goal_q) *goal_q = c.q;
+      out.note = std::string(sp::toString(c.elbow)) + " elbow solution";
+      have = true;
+    } else if (!have && out.status == sp::Status::kNotConfigured) {
+      out = std::move(o);  // keep the first failure to report
+    }
+  }
+  if (choice.to_plan.size() > 1) out.note += (out.note.empty() ? "" : "; ") + std::string("elbow auto") + durations;
+  out.planning_time = total_time;
+  return out;
+}
+
+/// The third axis (arm_bottom_z, z_stroke, tool_radius, max_jerk_deg_s3, z_max_*, z_joint_name):
+/// all optional; without z_stroke the node stays planar, the others are still checked.
+bool readThirdAxisParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* error) {
+  sp::ThirdAxis& axis = p->axis;
+  axis.arm_bottom_z = 0.23;  // the URDF's forearm underside
+  axis.tool_radius = 0.01;
+  pnh.param("arm_bottom_z", axis.arm_bottom_z, axis.arm_bottom_z);
+  pnh.param("tool_radius", axis.tool_radius, axis.tool_radius);
+  p->third_axis = pnh.hasParam("z_stroke");
+  std::array<double, 2> stroke{0.0, 0.0};
+  if (!getPair(pnh, "z_stroke", false, &stroke, error)) return false;
+  axis.z_min = stroke[0];
+  axis.z_max = stroke[1];
+  sp::AxisLimits& z = p->z_limits;
+  pnh.param("z_max_velocity_m_s", z.velocity, z.velocity);
+  pnh.param("z_max_acceleration_m_s2", z.acceleration, z.acceleration);
+  pnh.param("z_max_jerk_m_s3", z.jerk, z.jerk);
+  // The core's checks, with the parameters' names (without z_stroke: an empty stroke at 0).
+  const sp::ThirdAxisError e = sp::validate(axis, axis.z_min, axis.z_min, z);
+  if (e != sp::ThirdAxisError::kNone) {
+    const char* name = e == sp::ThirdAxisError::kArmBottom    ? "arm_bottom_z"
+                       : e == sp::ThirdAxisError::kToolRadius ? "tool_radius"
+                       : e == sp::ThirdAxisError::kZLimits    ? "z_max_velocity_m_s, z_max_acceleration_m_s2, z_max_jerk_m_s3"
+                                                              : "z_stroke";
+    *error = std::string("parameter ") + name + " (m): " + sp::toString(e) + " (arm_bottom_z " +
+             str(axis.arm_bottom_z) + ", z_stroke [" + str(axis.z_min) + ", " + str(axis.z_max) + "], tool_radius " +
+             str(axis.tool_radius) + ")";
+    return false;
+  }
+  // Jerk: by default full acceleration in 0.05 s, the ratio of the core's JerkLimits defaults.
+  sp::JerkLimits& j = p->jerk_limits;
+  j.max_velocity = p->limits.max_velocity;
+  j.max_acceleration = p->limits.max_acceleration;
+  j.max_jerk = {j.max_acceleration[0] / 0.05, j.max_acceleration[1] / 0.05};
+  std::array<double, 2> a{sp::radToDeg(j.max_jerk[0]), sp::radToDeg(j.max_jerk[1])};
+  if (!getPair(pnh, "max_jerk_deg_s3", false, &a, error)) return false;
+  j.max_jerk = {sp::degToRad(a[0]), sp::degToRad(a[1])};
+  if (sp::validate(j) != sp::Status::kOk) {
+    *error = "parameter max_jerk_deg_s3 must be finite and > 0 per joint";
+    return false;
+  }
+  pnh.param<std::string>("z_joint_name", p->z_joint_name, p->z_joint_name);
+  if (p->z_joint_name.empty() || p->z_joint_name == p->joint_names[0] || p->z_joint_name == p->joint_names[1]) {
+    *error = "parameter z_joint_name must be a non-empty name distinct from joint_names";
+    return false;
+  }
+  if (p->third_axis) p->planner.cspace.link_underside_z = axis.arm_bottom_z;
+  return true;
+}
+
 }  // namespace
 
 bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* error) {
@@ -210,6 +290,7 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
     }
     p->joint_names = {names[0], names[1]};
   }
+  if (!readThirdAxisParameters(pnh, p, error)) return false;
   pnh.param<std::string>("base_frame", p->base_frame, p->base_frame);
   if (p->base_frame.empty()) {
     *error = "parameter base_frame must not be empty";
@@ -265,6 +346,11 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
   }
   if (!getPair(pnh, "cspace_display_origin", false, &st.cspace.origin, error)) return false;
   if (!getPositive(pnh, "cspace_display_size", 0.0, 1000.0, &st.cspace.size, error)) return false;
+  if (p->third_axis && (p->execution != "none" || p->assume_trajectory_followed)) {
+    *error = "parameter z_stroke: three-axis trajectories are planned and published, not executed by the node: "
+             "execution must be none (execute false) and assume_trajectory_followed false";
+    return false;
+  }
   return true;
 }
 
@@ -354,14 +440,14 @@ bool PlannerRos::transformToBase(const std_msgs::Header& header, const char* wha
 void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg) {
   PlanarTransform to_base;
   if (!transformToBase(msg->header, "obstacles", &to_base)) return;
-  std::vector<sp::CircleObstacle> circles;
+  std::vector<sp::Shape> shapes;
   std::string why;
-  const sp::Status s = circlesFromMessage(*msg, to_base, params_.max_obstacles, &circles, &why);
+  const sp::Status s = shapesFromMessage(*msg, to_base, params_.max_obstacles, &shapes, &why);
   if (s != sp::Status::kOk) {
     logRejected("obstacles rejected, previous obstacles kept: " + errorMessage(s, why));
     return;
   }
-  acceptObstacles(shapesFromCircles(circles), msg->header, "obstacles");
+  acceptObstacles(shapes, msg->header, "obstacles");
 }
 
 void PlannerRos::workcellCallback(const scara_planner::Workcell::ConstPtr& msg) {
@@ -515,43 +601,87 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   return out;
 }
 
-PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal,
-                                                         ElbowChoice elbow, const sp::StopPredicate& stop,
-                                                         sp::JointVector* goal_q) {
-  PlanOutcome out;
+sp::CartesianGoalChoice PlannerRos::cartesianGoalsLocked(const geometry_msgs::Point& goal, ElbowChoice elbow,
+                                                         std::string* detail) const {
   const sp::ElbowPreference preference = elbow == ElbowChoice::kLeft    ? sp::ElbowPreference::kLeft
                                          : elbow == ElbowChoice::kRight ? sp::ElbowPreference::kRight
                                                                         : sp::ElbowPreference::kAuto;
   // The same choice as scara_plan's goal_xy (src/scenario_runner.hpp).
-  const sp::CartesianGoalChoice choice = sp::chooseCartesianGoals(
+  sp::CartesianGoalChoice choice = sp::chooseCartesianGoals(
       params_.planner.robot, planner_.obstacleMap(), sp::Point2(goal.x, goal.y), preference, "goal_position");
+  if (choice.status != sp::Status::kOk)
+    *detail = (choice.qualifier.empty() ? "" : choice.qualifier.substr(1) + ": ") + choice.detail;
+  return choice;
+}
+
+PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal,
+                                                         ElbowChoice elbow, const sp::StopPredicate& stop,
+                                                         sp::JointVector* goal_q) {
+  PlanOutcome out;
+  const sp::CartesianGoalChoice choice = cartesianGoalsLocked(goal, elbow, &out.detail);
   if (choice.status != sp::Status::kOk) {
     out.status = choice.status;
-    out.detail = (choice.qualifier.empty() ? "" : choice.qualifier.substr(1) + ": ") + choice.detail;
     return out;
   }
   // Every valid solution of the wanted elbow is planned; the fastest trajectory wins.
-  bool have = false;
-  double total_time = 0.0;
-  std::string durations;
-  for (std::size_t i : choice.to_plan) {
-    const sp::GoalCandidate& c = choice.candidates[i];
-    PlanOutcome o = planLocked(start, c.q, stop);
-    total_time += o.planning_time;
-    durations += std::string(", ") + sp::toString(c.elbow) + " " +
-                 (o.status == sp::Status::kOk ? str(o.trajectory.duration()) + " s" : sp::toKey(o.status));
-    if (o.status == sp::Status::kOk && (!have || o.trajectory.duration() < out.trajectory.duration())) {
-      out = std::move(o);
-      *goal_q = c.q;
-      out.note = std::string(sp::toString(c.elbow)) + " elbow solution";
-      have = true;
-    } else if (!have && out.status == sp::Status::kNotConfigured) {
-      out = std::move(o);  // keep the first failure to report
-    }
+  return fastestSolution<PlanOutcome>(
+      choice, [&](const sp::JointVector& q) { return planLocked(start, q, stop); },
+      [](const PlanOutcome& o) { return o.trajectory.duration(); }, goal_q);
+}
+
+PlannerRos::ThirdAxisOutcome PlannerRos::planThirdAxisLocked(const sp::JointVector& start, double start_z,
+                                                             const sp::JointVector& goal, double goal_z,
+                                                             const sp::StopPredicate& stop) {
+  ThirdAxisOutcome out;
+  sp::PlanHooks hooks;
+  hooks.stop = stop;
+  const auto t0 = Clock::now();
+  // The planner holds obstacles_ in this order (ids are indices), as planThirdAxis requires.
+  out.status = sp::planThirdAxis(planner_, obstacles_.data(), obstacles_.size(), params_.axis, start, start_z, goal,
+                                 goal_z, params_.jerk_limits, params_.z_limits, sp::ThirdAxisOptions{}, &out.result,
+                                 hooks);
+  out.planning_time = secondsSince(t0);
+  std::string levels;
+  for (const sp::LevelResult& l : out.result.levels)
+    levels += std::string(levels.empty() ? "" : ", ") + str(l.level) + " m " +
+              (l.status == sp::Status::kOk ? str(l.duration) + " s" : sp::toKey(l.status));
+  if (out.status == sp::Status::kStopped) {
+    out.detail = stopDetail(params_.planning_timeout, "the third-axis planning (levels " + levels + ")");
+    return out;
   }
-  if (choice.to_plan.size() > 1) out.note += (out.note.empty() ? "" : "; ") + std::string("elbow auto") + durations;
-  out.planning_time = total_time;
+  if (out.status == sp::Status::kStartInCollision || out.status == sp::Status::kGoalInCollision) {
+    const bool at_start = out.status == sp::Status::kStartInCollision;
+    out.detail = std::string("the links or the tool (radius ") + str(params_.axis.tool_radius) + " m) at " +
+                 (at_start ? "start_z = " + str(start_z) : "goal_z = " + str(goal_z)) + " m";
+    return out;
+  }
+  if (out.status != sp::Status::kOk) {
+    out.detail = levels.empty() ? "" : "route levels tried: " + levels;
+    return out;
+  }
+  const double points = std::floor(out.result.motion.duration() / params_.sample_period) + 2.0;
+  if (points > static_cast<double>(kMaxTrajectoryPoints)) {
+    out.status = sp::Status::kCapacityExceeded;
+    out.detail = "sampling a " + str(out.result.motion.duration()) + " s trajectory every " +
+                 str(params_.sample_period) + " s needs more than " + std::to_string(kMaxTrajectoryPoints) +
+                 " points (raise sample_period)";
+  }
   return out;
+}
+
+PlannerRos::ThirdAxisOutcome PlannerRos::planThirdAxisToPositionLocked(const sp::JointVector& start, double start_z,
+                                                                       const geometry_msgs::Point& goal, double goal_z,
+                                                                       ElbowChoice elbow,
+                                                                       const sp::StopPredicate& stop) {
+  ThirdAxisOutcome out;
+  const sp::CartesianGoalChoice choice = cartesianGoalsLocked(goal, elbow, &out.detail);
+  if (choice.status != sp::Status::kOk) {
+    out.status = choice.status;
+    return out;
+  }
+  return fastestSolution<ThirdAxisOutcome>(
+      choice, [&](const sp::JointVector& q) { return planThirdAxisLocked(start, start_z, q, goal_z, stop); },
+      [](const ThirdAxisOutcome& o) { return o.result.motion.duration(); }, nullptr);
 }
 
 trajectory_msgs::JointTrajectory PlannerRos::trajectoryMessage(const sp::Trajectory<>& trajectory) const {
@@ -579,6 +709,7 @@ void PlannerRos::publishMotionLocked(const sp::Trajectory<>& trajectory, const r
   active_.replannable = replannable;
   ++active_.generation;
   shown_trajectory_ = trajectory;
+  show_motion_ = false;
   visualization_dirty_ = true;
   trajectory_pub_.publish(msg);
   if (motion_listener_) motion_listener_(change, active_.generation, msg, start);
@@ -674,6 +805,20 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
     return fail(sp::Status::kInvalidArgument,
                 "no goal: give goal (joint angles, rad) or goal_position (tool tip, m; with elbow set for (0, 0, 0))");
 
+  // The Z ends: checked by the core's rule, the error naming the request's field.
+  if (!params_.third_axis && (req.start_z != 0.0 || req.goal_z != 0.0))  // NaN counts as given
+    return fail(sp::Status::kInvalidArgument,
+                std::string(req.start_z != 0.0 ? "start_z" : "goal_z") +
+                    " is given but the node has no z_stroke (a planar arm): leave start_z and goal_z 0");
+  if (params_.third_axis) {
+    const sp::ThirdAxisError e = sp::validate(params_.axis, req.start_z, req.goal_z, params_.z_limits);
+    if (e != sp::ThirdAxisError::kNone)
+      return fail(sp::Status::kInvalidArgument,
+                  std::string(sp::keyOf(e)) + " = " + str(e == sp::ThirdAxisError::kGoalZ ? req.goal_z : req.start_z) +
+                      " m " + sp::toString(e) + " (parameter z_stroke [" + str(params_.axis.z_min) + ", " +
+                      str(params_.axis.z_max) + "] m)");
+  }
+
   sp::JointVector start, goal;
   std::string why;
   if (req.start.empty()) {
@@ -690,6 +835,52 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
   } else {
     const sp::Status s = jointVectorFromArray(req.start, "start", &start, &why);
     if (s != sp::Status::kOk) return fail(s, why);
+  }
+
+  if (params_.third_axis) {
+    ThirdAxisOutcome plan;
+    if (!req.goal.empty()) {
+      const sp::Status s = jointVectorFromArray(req.goal, "goal", &goal, &why);
+      if (s != sp::Status::kOk) return fail(s, why);
+      plan = planThirdAxisLocked(start, req.start_z, goal, req.goal_z, stop);
+    } else {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        return fail(sp::Status::kInvalidArgument, "goal_position is not finite");
+      if (!params_.planner.robot.withinLimits(start)) return fail(sp::Status::kStartOutOfLimits, "");
+      if (!planner_.obstacleMap().configurationFree(start)) return fail(sp::Status::kStartInCollision, "");
+      plan = planThirdAxisToPositionLocked(start, req.start_z, p, req.goal_z, elbow, stop);
+    }
+    res.planning_time = plan.planning_time;
+    if (plan.status != sp::Status::kOk) return fail(plan.status, plan.detail);
+    const sp::AxisMotion<>& m = plan.result.motion;
+    // The points are built as a message here (not sampled while sending, as PlanReply does for
+    // two joints): a three-axis answer is the same message as the one published.
+    reply.sampled = false;
+    res.trajectory = toMessage(m, params_.sample_period, params_.joint_names, params_.z_joint_name, params_.base_frame);
+    if (stop()) {
+      res.trajectory = trajectory_msgs::JointTrajectory();
+      return fail(sp::Status::kStopped, stopDetail(params_.planning_timeout, "sampling the trajectory"));
+    }
+    res.cell_ids.assign(plan.result.path.cell_ids.begin(), plan.result.path.cell_ids.end());
+    const sp::LevelResult& level = plan.result.levels[plan.result.chosen];
+    const sp::ZMotion& z = m.z;
+    std::string message = "ok: " + str(m.duration()) + " s, " + std::to_string(res.trajectory.points.size()) +
+                          " points, 3 joints; z " + str(z.start_z) + " -> " + str(z.goal_z) + " m, peak " +
+                          str(z.peak) + " m";
+    if (z.peak > z.start_z) message += ", rising at t = " + str(z.rise_start) + " s";
+    if (z.peak > z.goal_z) message += ", descending at t = " + str(z.descend_start) + " s";
+    message += "; XY " + str(m.xy.duration()) + " s from t = " + str(m.xy_start) + " s, " +
+               std::to_string(m.xy.points().size()) + " vertices, " + std::to_string(plan.result.via_stats.stops) +
+               " stops; route kept the tool off obstacles above " + str(level.level) + " m (" +
+               std::to_string(plan.result.levels.size()) + " levels tried)" + (plan.note.empty() ? "" : "; " + plan.note);
+    if (!req.dry_run) {
+      trajectory_pub_.publish(res.trajectory);
+      shown_motion_ = m;
+      show_motion_ = true;
+      shown_cells_ = res.cell_ids;
+      visualization_dirty_ = true;
+    }
+    return answer(true, errorCodeOf(sp::Status::kOk), message);
   }
 
   PlanOutcome plan;
@@ -887,13 +1078,21 @@ void PlannerRos::executionTimerCallback(const ros::SteadyTimerEvent&) {
       state.q = rest_;
     }
   }
-  joint_states_pub_.publish(toJointStateMessage(params_.joint_names, state, stamp));
+  sensor_msgs::JointState msg = toJointStateMessage(params_.joint_names, state, stamp);
+  // The URDF's quill is a joint too: parked at the bottom of its stroke (0), so that
+  // robot_state_publisher has every link's transform (the simulated execution moves q1, q2).
+  msg.name.push_back(params_.z_joint_name);
+  msg.position.push_back(0.0);
+  msg.velocity.push_back(0.0);
+  joint_states_pub_.publish(msg);
 }
 
 void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
   nav_msgs::OccupancyGrid grid;
   std::shared_ptr<const std::vector<visualization_msgs::Marker>> obstacle_markers;
   sp::Trajectory<> trajectory;
+  bool show_motion = false;
+  sp::AxisMotion<> motion;
   std::vector<std::uint32_t> cells;
   const ros::Time stamp = ros::Time::now();
   {
@@ -906,6 +1105,8 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
           obstacleMarkers(obstacles_, params_.style, params_.base_frame, stamp));
     obstacle_markers = obstacle_markers_;
     trajectory = shown_trajectory_;
+    show_motion = show_motion_;
+    if (show_motion) motion = shown_motion_;
     cells = shown_cells_;
     grid = cspaceToOccupancyGrid(planner_.cspace(), shown_cells_, params_.style.cspace, params_.base_frame, stamp);
   }
@@ -914,6 +1115,10 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
   scene.robot = &params_.planner.robot;
   scene.obstacle_markers = obstacle_markers.get();
   scene.trajectory = &trajectory;
+  if (show_motion) {
+    scene.motion = &motion;
+    scene.axis = &params_.axis;
+  }
   scene.cell_ids = &cells;
   scene.grid = &planner_.grid();  // fixed after configure
   markers_pub_.publish(makeMarkers(scene, params_.style, params_.base_frame, stamp));

@@ -49,6 +49,14 @@ struct NodeParameters {
   double visualization_rate = 10.0;        ///< Hz
   sp::JointVector initial_configuration{0.0, 0.0};  ///< rad
   MarkerStyle style;
+  /// The Z axis (doc/ros.md, "The third axis"): set by z_stroke. Then every plan is
+  /// sp::planThirdAxis's (the planner's link_underside_z = axis.arm_bottom_z), jerk-limited, and
+  /// trajectories carry a third joint, z_joint_name.
+  bool third_axis = false;
+  sp::ThirdAxis axis;                       ///< arm_bottom_z, z_stroke, tool_radius (m)
+  sp::JerkLimits jerk_limits;               ///< limits plus max_jerk_deg_s3
+  sp::AxisLimits z_limits = sp::defaultZLimits();  ///< m/s, m/s^2, m/s^3
+  std::string z_joint_name = "quill_joint";
 };
 
 /// Most points a published trajectory may have (duration / sample_period + 2).
@@ -118,6 +126,15 @@ class PlannerRos {
     std::string note;  ///< for the response message (e.g. which elbow solution was taken)
   };
 
+  /// A three-axis plan (params_.third_axis).
+  struct ThirdAxisOutcome {
+    sp::Status status = sp::Status::kNotConfigured;
+    std::string detail;
+    sp::ThirdAxisResult result;
+    double planning_time = 0.0;
+    std::string note;
+  };
+
   void obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg);
   void workcellCallback(const scara_planner::Workcell::ConstPtr& msg);
   /// The planar transform from a message's frame into the base frame; false (logged) if none.
@@ -136,11 +153,22 @@ class PlannerRos {
   /// Plans start -> goal on the grid and runs the core trajectory layer on the path; `stop`
   /// (the planning_timeout) ends any stage with kStopped and a detail naming the stage.
   PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal, const sp::StopPredicate& stop);
+  /// The IK solutions of a Cartesian goal to plan (sp::chooseCartesianGoals, as scara_plan's
+  /// goal_xy); on failure *detail says why.
+  sp::CartesianGoalChoice cartesianGoalsLocked(const geometry_msgs::Point& goal, ElbowChoice elbow,
+                                               std::string* detail) const;
   /// Plans to the best IK solution of a Cartesian goal.
   /// (chooseCartesianGoals, then every valid solution of the wanted elbow is planned and the
   /// fastest trajectory kept, as scara_plan does).
   PlanOutcome planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal, ElbowChoice elbow,
                                    const sp::StopPredicate& stop, sp::JointVector* goal_q);
+  /// sp::planThirdAxis from (start, start_z) to (goal, goal_z) against the current obstacles.
+  ThirdAxisOutcome planThirdAxisLocked(const sp::JointVector& start, double start_z, const sp::JointVector& goal,
+                                       double goal_z, const sp::StopPredicate& stop);
+  /// The same to the fastest valid IK solution of a Cartesian goal (as planToPositionLocked).
+  ThirdAxisOutcome planThirdAxisToPositionLocked(const sp::JointVector& start, double start_z,
+                                                 const geometry_msgs::Point& goal, double goal_z, ElbowChoice elbow,
+                                                 const sp::StopPredicate& stop);
   /// The samples of a trajectory (every sample_period, the last one at the goal) as a message.
   trajectory_msgs::JointTrajectory trajectoryMessage(const sp::Trajectory<>& trajectory) const;
   bool currentConfigurationLocked(const ros::SteadyTime& now, sp::JointVector* q) const;
@@ -180,6 +208,8 @@ class PlannerRos {
   bool have_joint_state_ = false;
   sp::JointVector joint_state_{0.0, 0.0};
   sp::Trajectory<> shown_trajectory_;            ///< the last plan, for the markers
+  bool show_motion_ = false;                     ///< the last plan was three-axis: shown_motion_
+  sp::AxisMotion<> shown_motion_;
   std::vector<std::uint32_t> shown_cells_;
   bool visualization_dirty_ = true;
   std::shared_ptr<const std::vector<visualization_msgs::Marker>> obstacle_markers_;  ///< null: rebuild

@@ -2,8 +2,6 @@
 // answers on the workcell scenarios against the independent geometry of cli/workcell_geometry.hpp.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,55 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_run.hpp"
 #include "cli/workcell_geometry.hpp"
 #include "reference/reference.hpp"
 #include "scenario.hpp"
 
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-};
+using cli_run::CliRun;
+using cli_run::replaced;
+using cli_run::run;
+using cli_run::writeTemp;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(SCARA_PLAN_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  CliRun r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-const char* kGood = R"(robot:
-  link_lengths: [0.35, 0.25]
-  link_radii: [0.0, 0.0]
-  joint_limits_deg: [[-120, 120], [-120, 120]]
-grid:
-  step_deg: 6.0
-obstacles:
-  - {x: 0.35, y: 0.40, radius: 0.08}
-  - {x: 0.20, y: -0.42, radius: 0.06}
-start_deg: [-117, -117]
-goal_deg: [117, 117]
-)";
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
+const char* const kGood = cli_run::kReferenceScenario;
 
 }  // namespace
 
@@ -156,13 +118,7 @@ TEST(Cli, ExitCodesForNoPathAndCollision) {
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(same.out)["cost_deg"].get<double>(), 0.0);
 }
 
-struct BadCase {
-  const char* name;
-  const char* from;
-  const char* to;
-  const char* expect_key;
-  int expect_line;
-};
+using cli_run::BadCase;
 
 class CliBadInput : public ::testing::TestWithParam<BadCase> {};
 

@@ -657,3 +657,85 @@ TEST(Markers, ManyObstaclesDrawTheNearestAndSayHowManyAreNot) {
   style.max_obstacle_markers = 10000;  // all drawn: no text
   EXPECT_EQ(spr::obstacleMarkers(shapes, style, "base", ros::Time(3.0)).size(), 5000u);
 }
+
+TEST(ObstacleHeights, ZeroAndInfinityMeanFullHeightNegativeAndNaNAreRejected) {
+  scara_planner::Workcell msg;
+  scara_planner::Circle c;
+  c.x = 0.5;
+  c.radius = 0.1;
+  for (double h : {0.0, kInf, 0.07}) {
+    c.height = h;
+    msg.circles = {c};
+    msg.polygons = {polygonMsg({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.2}})};
+    msg.polygons[0].height = h;
+    std::vector<sp::Shape> out;
+    std::string error;
+    ASSERT_EQ(spr::workcellFromMessage(msg, spr::PlanarTransform{}, 10, &out, &error), sp::Status::kOk) << error;
+    ASSERT_EQ(out.size(), 2u);
+    const double expected = h == 0.0 ? kInf : h;
+    EXPECT_EQ(out[0].height, expected);
+    EXPECT_EQ(out[1].height, expected);
+    scara_planner::CircleObstacles circles;
+    circles.circles = {c};
+    ASSERT_EQ(spr::shapesFromMessage(circles, spr::PlanarTransform{}, 10, &out, &error), sp::Status::kOk) << error;
+    EXPECT_EQ(out.at(0).height, expected);
+  }
+  for (double h : {-0.01, kNaN, -kInf}) {
+    std::vector<sp::Shape> out(1, sp::Shape::makeCircle(9, 9, 1));
+    std::string error;
+    c.height = h;
+    msg.circles = {c};
+    msg.polygons.clear();
+    EXPECT_EQ(spr::workcellFromMessage(msg, spr::PlanarTransform{}, 10, &out, &error), sp::Status::kInvalidObstacle);
+    EXPECT_NE(error.find("circle 0 height"), std::string::npos) << error;
+    EXPECT_EQ(out.size(), 1u);
+    c.height = 0.0;
+    msg.circles = {c};
+    msg.polygons = {polygonMsg({{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.2}})};
+    msg.polygons[0].height = h;
+    EXPECT_EQ(spr::workcellFromMessage(msg, spr::PlanarTransform{}, 10, &out, &error), sp::Status::kInvalidObstacle);
+    EXPECT_NE(error.find("polygons[0] height"), std::string::npos) << error;
+  }
+}
+
+TEST(ThirdAxisMessage, SamplesEveryPeriodPlusTheEndWithThreeJoints) {
+  // A real three-axis plan from the core (the node's call), then its message.
+  sp::PlannerConfig cfg;
+  sp::ThirdAxis axis;
+  axis.arm_bottom_z = 0.23;
+  axis.z_min = 0.0;
+  axis.z_max = 0.2;
+  axis.tool_radius = 0.01;
+  cfg.cspace.link_underside_z = axis.arm_bottom_z;
+  sp::Planner<> planner;
+  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
+  std::vector<sp::Shape> shapes{sp::Shape::makeCircle(0.6, 0.0, 0.05)};
+  shapes[0].height = 0.05;
+  ASSERT_EQ(planner.setObstacles(shapes.data(), shapes.size()), sp::Status::kOk);
+  sp::ThirdAxisResult r;
+  const sp::JointVector start(-0.7, 0.0), goal(0.7, 0.0);
+  ASSERT_EQ(sp::planThirdAxis(planner, shapes.data(), shapes.size(), axis, start, 0.0, goal, 0.02, sp::JerkLimits{},
+                              sp::defaultZLimits(), sp::ThirdAxisOptions{}, &r),
+            sp::Status::kOk);
+  const double period = 0.01;
+  const auto msg = spr::toMessage(r.motion, period, spr::JointNames{"a", "b"}, "z", "base");
+  EXPECT_EQ(msg.joint_names, (std::vector<std::string>{"a", "b", "z"}));
+  EXPECT_EQ(msg.header.frame_id, "base");
+  const double T = r.motion.duration();
+  ASSERT_EQ(msg.points.size(), static_cast<std::size_t>(std::ceil(T / period)) + 1);
+  for (std::size_t i = 0; i + 1 < msg.points.size(); ++i)
+    EXPECT_NEAR(msg.points[i].time_from_start.toSec(), static_cast<double>(i) * period, 1e-9);
+  EXPECT_NEAR(msg.points.back().time_from_start.toSec(), T, 1e-9);
+  EXPECT_NEAR(msg.points.front().positions[0], start.x(), 1e-12);
+  EXPECT_NEAR(msg.points.back().positions[1], goal.y(), 1e-12);
+  EXPECT_NEAR(msg.points.front().positions[2], 0.0, 1e-12);
+  EXPECT_NEAR(msg.points.back().positions[2], 0.02, 1e-12);
+  double peak = 0.0;
+  for (const auto& p : msg.points) {
+    ASSERT_EQ(p.positions.size(), 3u);
+    ASSERT_EQ(p.velocities.size(), 3u);
+    ASSERT_EQ(p.accelerations.size(), 3u);
+    peak = std::max(peak, p.positions[2]);
+  }
+  EXPECT_NEAR(peak, r.motion.z.peak, 1e-9);
+}
