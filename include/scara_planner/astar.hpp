@@ -28,15 +28,6 @@ struct MoveCosts {
   double diagonal = 1.4142135623730951;  ///< cost of one diagonal step
 };
 
-/// A caller's predicate polled during the search; returning true ends it with kStopped. The
-/// core has no clocks: wall-clock timeouts are the caller's predicate.
-struct StopPredicate {
-  bool (*fn)(void* ctx) = nullptr;  ///< called with ctx; nullptr: never stop
-  void* ctx = nullptr;  ///< the caller's state, passed to fn
-  /// True when the search should end now.
-  bool operator()() const { return fn != nullptr && fn(ctx); }
-};
-
 /// Which search expands the grid. Both return the optimal grid cost; they may return different
 /// paths of that cost.
 enum class SearchAlgorithm : std::uint8_t {

@@ -336,12 +336,23 @@ class ObstacleMap {
 
   /// Rasterises every pending column in [first_col, last_col] (clamped to the grid) from all
   /// circles; the other columns are left as they are.
-  void rasterize(int first_col, int last_col) {
+  void rasterize(int first_col, int last_col) { (void)rasterize(first_col, last_col, StopPredicate{}); }
+
+  /// rasterize(), polling `stop` before every kStopChunk columns when it is set: false when it
+  /// fired, with the columns not reached still pending (every other column is complete).
+  bool rasterize(int first_col, int last_col, const StopPredicate& stop) {
     first_col = first_col > 0 ? first_col : 0;
     last_col = last_col < grid_.cols() - 1 ? last_col : grid_.cols() - 1;
-    bool changed = false;
+    bool changed = false, stopped = false;
     for (int a = pendingAtOrAbove(first_col); a <= last_col; a = pendingAtOrAbove(a)) {
-      const int b = std::min(last_col, pendingRunEnd(a));
+      int b = std::min(last_col, pendingRunEnd(a));
+      if (stop.fn != nullptr) {
+        if (stop()) {
+          stopped = true;
+          break;
+        }
+        b = std::min(b, a + kStopChunk - 1);
+      }
       takePending(a, b);
       for (const Slot& s : slots_) {
         if (!s.active) continue;
@@ -354,7 +365,10 @@ class ObstacleMap {
       a = b + 1;
     }
     if (changed) ++revision_;
+    return !stopped;
   }
+  /// Columns rasterised between two polls of a stop predicate (rasterize()).
+  static constexpr int kStopChunk = 4;
   /// rasterize() of every column: afterwards no column is pending.
   void rasterizeAll() {
     if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);

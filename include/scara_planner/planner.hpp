@@ -57,7 +57,7 @@ struct BlockingOverlay {
 /// The caller's hooks into plan(): a stop predicate, a callback at each PlanPhase and an
 /// optional blocking overlay (with one, the search is A*: jump points read the map's bits).
 struct PlanHooks {
-  StopPredicate stop;  ///< polled during the search; true ends it with kStopped
+  StopPredicate stop;  ///< polled during the search and the rasterisation plan() does; true ends it with kStopped
   const BlockingOverlay* overlay = nullptr;  ///< extra blocking; nullptr: the map alone
   void (*on_phase)(void* ctx, PlanPhase phase) = nullptr;  ///< called with ctx at each phase; nullptr: none
   void* ctx = nullptr;  ///< the caller's state, passed to on_phase
@@ -220,7 +220,7 @@ class Planner {
     out->cost = out->length = std::numeric_limits<double>::infinity();
     out->expanded = out->reachable_cells = out->scanned = out->searches = 0;
     out->start_cell = out->goal_cell = 0;
-    out->status = checkEndpoints(start, goal, out, hooks.overlay);
+    out->status = checkEndpoints(start, goal, out, hooks);
     if (out->status != Status::kOk) return out->status;
     const GridGeometry& grid = map_.grid();
     const CellIndex s = grid.index(start_cell_), g = grid.index(goal_cell_);
@@ -237,7 +237,10 @@ class Planner {
       const double bound = sr.status == Status::kOk ? sr.cost * (1.0 + 1e-9) : inf;
       if (sr.status == Status::kOk && pendingDetourCost() > bound) break;
       // Once grown, the bound holds but for rounding: then every column, so that this ends.
-      rasterizeDetours(grown ? inf : bound);
+      if (!rasterizeDetours(grown ? inf : bound, hooks.stop)) {
+        sr.status = Status::kStopped;
+        break;
+      }
       sr = search(s, g, hooks);
       out->expanded += sr.expanded;
       out->scanned += sr.scanned;
@@ -328,24 +331,22 @@ class Planner {
     return c;
   }
 
-  /// Rasterises every column whose detour cost is at most `bound` (all of them for +inf).
-  void rasterizeDetours(double bound) {
-    if (!(bound < std::numeric_limits<double>::infinity())) {
-      map_.rasterizeAll();
-      return;
-    }
+  /// Rasterises every column whose detour cost is at most `bound` (all of them for +inf);
+  /// false when `stop` fired first.
+  bool rasterizeDetours(double bound, const StopPredicate& stop) {
+    if (!(bound < std::numeric_limits<double>::infinity())) return map_.rasterize(0, map_.grid().cols() - 1, stop);
     int first = spanFirst(), last = spanLast();
     while (first > 0 && detourCost(first - 1) <= bound) --first;
     while (last < map_.grid().cols() - 1 && detourCost(last + 1) <= bound) ++last;
-    map_.rasterize(first, last);
+    return map_.rasterize(first, last, stop);
   }
 
   /// With deferral: rasterises the columns of every cell the start and the goal may be
   /// placed in, those between them, and a margin either side of a sixteenth of that span
   /// plus eight columns, so that a path with a small detour needs no second search; every
   /// column when those are half of them or more.
-  void rasterizeEndpointColumns(const JointVector& start, const JointVector& goal) {
-    if (map_.pendingColumns() == 0) return;
+  bool rasterizeEndpointColumns(const JointVector& start, const JointVector& goal, const StopPredicate& stop) {
+    if (map_.pendingColumns() == 0) return true;
     const GridGeometry& grid = map_.grid();
     Cell cand[4];
     int first = grid.cols(), last = -1;
@@ -356,14 +357,14 @@ class Planner {
         last = std::max(last, cand[i].col);
       }
     }
-    if (last < first) return;
+    if (last < first) return true;
     const int margin = 8 + (last - first) / 16;
     first = std::max(first - margin, 0);
     last = std::min(last + margin, grid.cols() - 1);
     // Where that is half the grid or more, a second search would cost more than the columns
     // left out save: all of them.
-    if (2 * (last - first + 1) >= grid.cols()) map_.rasterizeAll();
-    else map_.rasterize(first, last);
+    if (2 * (last - first + 1) >= grid.cols()) return map_.rasterize(0, grid.cols() - 1, stop);
+    return map_.rasterize(first, last, stop);
   }
 
   /// Appends q unless it repeats the last waypoint (within kSamePoint rad, far below any grid
@@ -397,7 +398,8 @@ class Planner {
   }
 
   template <typename R>
-  Status checkEndpoints(const JointVector& start, const JointVector& goal, R* out, const BlockingOverlay* o) {
+  Status checkEndpoints(const JointVector& start, const JointVector& goal, R* out, const PlanHooks& hooks) {
+    const BlockingOverlay* o = hooks.overlay;
     if (!configured_) return Status::kNotConfigured;
     if (!start.allFinite() || !goal.allFinite()) return Status::kInvalidArgument;
     const Robot& robot = map_.robot();
@@ -405,7 +407,7 @@ class Planner {
     if (!robot.withinLimits(goal)) return Status::kGoalOutOfLimits;
     if (!map_.configurationFree(start) || (o && o->configuration_blocked(o->ctx, start))) return Status::kStartInCollision;
     if (!map_.configurationFree(goal) || (o && o->configuration_blocked(o->ctx, goal))) return Status::kGoalInCollision;
-    rasterizeEndpointColumns(start, goal);
+    if (!rasterizeEndpointColumns(start, goal, hooks.stop)) return Status::kStopped;
     const GridGeometry& grid = map_.grid();
     const bool start_ok = pickCell(start, &start_cell_, o);
     out->start_cell = grid.id(start_cell_);

@@ -113,4 +113,14 @@ inline double wrapPi(double a) {
   return w > kPi ? w - kTwoPi : w;
 }
 
+/// A caller's predicate polled during planning (the search, and the rasterisation a plan
+/// needs); returning true ends the work with kStopped. The core has no clocks: wall-clock
+/// timeouts are the caller's predicate.
+struct StopPredicate {
+  bool (*fn)(void* ctx) = nullptr;  ///< called with ctx; nullptr: never stop
+  void* ctx = nullptr;  ///< the caller's state, passed to fn
+  /// True when the work should end now.
+  bool operator()() const { return fn != nullptr && fn(ctx); }
+};
+
 }  // namespace scara_planner

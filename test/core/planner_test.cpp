@@ -1,6 +1,8 @@
 // Planning end to end against independent references: grid optimality versus a plain Dijkstra,
 // exact continuous collision-freedom of every returned path, exact endpoints, limits, every
 // "no path" confirmed by a flood fill, and precise statuses.
+#include <random>
+
 #include "test_support.hpp"
 
 namespace {
@@ -235,6 +237,7 @@ TEST(Planner, BudgetAndStopPredicateEndTheSearch) {
     cfg.search.stop_check_interval = 10;
     ASSERT_EQ(p.configure(cfg), sp::Status::kOk);  // removes the obstacles
     ASSERT_EQ(p.setObstacles(s.obstacles.data(), 2), sp::Status::kOk);
+    (void)p.cspace();  // every column rasterised: the polls below are the search's
     int polls = 0;
     sp::PlanHooks hooks;
     hooks.stop.fn = [](void* ctx) { return ++*static_cast<int*>(ctx) >= 3; };
@@ -374,6 +377,42 @@ TEST(Planner, DeferredCSpaceGivesTheEagerResults) {
   EXPECT_GT(seen["ok, columns left pending"], 20);
   EXPECT_GT(seen["ok, second search"], 3);
   EXPECT_GT(seen["no path"], 3);
+}
+
+TEST(Planner, StopPredicateEndsTheRasterisationAndLeavesTheMapConsistent) {
+  // 3000 small circles over the reference obstacles at 1 deg: the first plan rasterises every
+  // column it needs, polling the stop every ObstacleMap::kStopChunk columns.
+  sp::PlannerConfig cfg;
+  cfg.step = {sp::degToRad(1.0), sp::degToRad(1.0)};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<sp::CircleObstacle> circles;
+  for (int i = 0; i < 3000; ++i) {
+    const bool first = i % 2 == 0;
+    circles.push_back(sp::CircleObstacle{(first ? 0.35 : 0.20) + 0.06 * u(rng), (first ? 0.40 : -0.42) + 0.06 * u(rng), 0.005});
+  }
+  sp::Planner<> p, fresh;
+  ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
+  ASSERT_EQ(fresh.configure(cfg), sp::Status::kOk);
+  ASSERT_EQ(p.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  ASSERT_EQ(fresh.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  const sp::JointVector a(sp::degToRad(-119.5), sp::degToRad(-119.5)), b(sp::degToRad(119.5), sp::degToRad(119.5));
+  int polls = 0;
+  sp::PlanHooks hooks;
+  hooks.stop.fn = [](void* ctx) { return ++*static_cast<int*>(ctx) >= 5; };
+  hooks.stop.ctx = &polls;
+  sp::PathResult<> r, expect;
+  EXPECT_EQ(p.plan(a, b, &r, hooks), sp::Status::kStopped);
+  EXPECT_EQ(polls, 5);
+  EXPECT_EQ(r.expanded, 0u);  // stopped before any search
+  const std::size_t done = p.obstacleMap().columnsRasterized();
+  EXPECT_GT(done, 0u);
+  EXPECT_GT(p.obstacleMap().pendingColumns(), 0u);
+  // What is left pending is rasterised by the next plan, which equals a fresh planner's.
+  ASSERT_EQ(p.plan(a, b, &r), sp::Status::kOk);
+  ASSERT_EQ(fresh.plan(a, b, &expect), sp::Status::kOk);
+  EXPECT_EQ(r.cost, expect.cost);
+  EXPECT_EQ(blockedById(p.cspace()), blockedById(fresh.cspace()));
 }
 
 TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
