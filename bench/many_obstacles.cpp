@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     smoothed = sp::SmoothedPath();
-    sp::smoothPath(planner.obstacleMap(), path.waypoints, limits, &smoothed);
+    sp::smoothPath(planner.obstacleMap(), path.waypoints, limits, &smoothed, sp::StopPredicate{}, sp::steadyClock());
     const auto t3 = Clock::now();
     sp::Buffer<sp::TrajectoryState, 0> states;
     const sp::Status c = smoothed.status == sp::Status::kOk ? sp::sampleTrajectory(smoothed.trajectory, 0.004, &states)

@@ -18,9 +18,8 @@ catkin_package(
   DEPENDS EIGEN3)
 
 # The ROS layer: converters, markers and the node class. The trajectories are the core's
-# (trajectory.hpp), run through the header-only pipeline shared with scara_plan
-# (smoothPath / chooseCartesianGoals in src/scenario_runner.hpp; nothing of scenario_runner.cpp
-# is linked).
+# (trajectory.hpp, third_axis.hpp), run through the pipeline shared with scara_plan
+# (smoothPath / chooseCartesianGoals in include/scara_planner/pipeline.hpp).
 add_library(scara_planner_ros STATIC
   src/ros/conversions.cpp
   src/ros/markers.cpp
@@ -28,7 +27,7 @@ add_library(scara_planner_ros STATIC
   src/ros/planner_ros.cpp
   src/ros/execution.cpp
   src/ros/move_to_server.cpp)
-target_include_directories(scara_planner_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/ros ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(scara_planner_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/ros)
 target_include_directories(scara_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 target_link_libraries(scara_planner_ros PUBLIC scara_planner::core ${catkin_LIBRARIES})
 target_compile_options(scara_planner_ros PRIVATE ${SCARA_PLANNER_WARNINGS})

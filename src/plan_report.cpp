@@ -203,8 +203,7 @@ nlohmann::json toJson(const RunReport& r) {
   // Cartesian goal.
   if (r.scenario.goal_xy) {
     j["goal_xy"] = json::array({r.scenario.goal_xy->x(), r.scenario.goal_xy->y()});
-    j["elbow"] = r.scenario.elbow == ElbowPreference::kAuto ? "auto"
-                 : r.scenario.elbow == ElbowPreference::kLeft ? "left" : "right";
+    j["elbow"] = toString(r.scenario.elbow);
     j["goal_elbow"] = r.goal_elbow ? json(toString(*r.goal_elbow)) : json(nullptr);
     json cands = json::array();
     for (const GoalCandidate& c : r.goal_candidates) {

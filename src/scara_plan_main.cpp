@@ -7,6 +7,7 @@
 #include "plan_report.hpp"
 #include "plot/write_plots.hpp"
 #include "scenario.hpp"
+#include "scara_planner/names.hpp"
 #include "scenario_runner.hpp"
 
 namespace {
@@ -60,8 +61,8 @@ int main(int argc, char** argv) {
       } else {
         v = a.substr(std::strlen("--search="));
       }
-      if (!parseSearchAlgorithm(v, &options.search))
-        return usageError("unknown search '" + v + "' (auto, astar or jump_point)");
+      if (!parseName(v.c_str(), &options.search))
+        return usageError("unknown search '" + v + "' (" + namesOf(SearchAlgorithm{}) + ")");
     } else if (a == "--plot" || a.rfind("--plot=", 0) == 0) {
       if (a == "--plot") {
         if (i + 1 >= argc) return usageError("--plot needs a directory");

@@ -1,5 +1,7 @@
 #include "scenario.hpp"
 
+#include "scara_planner/names.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -269,10 +271,8 @@ Scenario parseRoot(const YAML::Node& root) {
   if (root["elbow"]) {
     if (!has_xy) fail(root["elbow"], "elbow", "only meaningful with goal_xy");
     const std::string e = text(root["elbow"], "elbow");
-    if (e == "left") s.elbow = ElbowPreference::kLeft;
-    else if (e == "right") s.elbow = ElbowPreference::kRight;
-    else if (e == "auto") s.elbow = ElbowPreference::kAuto;
-    else fail(root["elbow"], "elbow", "expected left, right or auto, got '" + e + "'");
+    if (!parseName(e.c_str(), &s.elbow))
+      fail(root["elbow"], "elbow", std::string("expected ") + namesOf(Elbow{}) + ", got '" + e + "'");
   }
   if (root["clearance"]) {
     s.clearance = number(root["clearance"], "clearance");

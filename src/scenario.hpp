@@ -16,8 +16,6 @@
 
 namespace scara_planner {
 
-enum class ElbowPreference { kLeft, kRight, kAuto };
-
 /// How an `obstacles` entry is written in the file (a box is stored as its polygon of 4
 /// vertices, counter-clockwise from the corner at (-w/2, -h/2) of its own frame).
 enum class ObstacleForm : std::uint8_t { kCircle, kPolygon, kBox };
@@ -55,7 +53,7 @@ struct Scenario {
   JointVector start{0.0, 0.0};      ///< radians
   std::optional<JointVector> goal;  ///< radians; absent when goal_xy is given
   std::optional<Point2> goal_xy;    ///< metres
-  ElbowPreference elbow = ElbowPreference::kAuto;
+  Elbow elbow = Elbow::kAuto;       ///< the wanted elbow of a Cartesian goal (kAuto: the faster)
   double clearance = 0.0;           ///< metres
   std::optional<MotionLimits> limits;
   std::optional<ZAxisSpec> z_axis;  ///< robot.z_stroke and the keys that go with it

@@ -124,7 +124,7 @@ void elbowFlipsOf(const AxisMotion<>& m, const std::vector<AxisState>& samples, 
 
 template <typename Map>
 void smooth(const Map& map, const JointLimits& limits, Outcome* o) {
-  smoothPath(map, o->path.waypoints, limits, o);
+  smoothPath(map, o->path.waypoints, limits, o, StopPredicate{}, steadyClock());
   o->times.shorten_us = o->shorten_us;
   o->times.blend_us = o->blend_us;
   o->times.parameterize_us = o->parameterize_us;

@@ -213,9 +213,10 @@ class ToolModel {
 template <typename Map, std::size_t V = kMaxPolygonVertices>
 class ToolChecker {
  public:
+  /// Views of `map` and `tool`, which must outlive the checker.
   ToolChecker(const Map& map, const ToolModel<V>& tool) : links_(map), tool_(&tool) {}
-  const Robot& robot() const { return links_.robot(); }
-  double clearance() const { return links_.clearance(); }
+  const Robot& robot() const { return links_.robot(); }    ///< the map's robot
+  double clearance() const { return links_.clearance(); }  ///< the map's clearance, metres
   /// Certified for the links and the tool (see MapCollisionChecker::segmentFree).
   bool segmentFree(const JointVector& a, const JointVector& b, double extra = 0.0, double tol = 1e-10) const {
     return links_.segmentFree(a, b, extra, tol) && tool_->motionFree(a, b, extra > 0.0 ? extra : 0.0, tol);
@@ -286,9 +287,13 @@ void toolIntervals(const ViaTrajectory<P>& xy, const Robot& robot, const BasicSh
 /// held, and down to goal_z (starting at descend_start); peak equal to an end height means no
 /// rise (or no descent).
 struct ZMotion {
-  double start_z = 0.0, goal_z = 0.0, peak = 0.0;  ///< metres
-  double rise_start = 0.0, descend_start = 0.0;    ///< seconds
-  SCurve rise, descend;
+  double start_z = 0.0;        ///< metres, the tool's lowest point at the start
+  double goal_z = 0.0;         ///< metres, at the goal
+  double peak = 0.0;           ///< metres, the highest point (the hold)
+  double rise_start = 0.0;     ///< seconds, when the rise starts
+  double descend_start = 0.0;  ///< seconds, when the descent starts
+  SCurve rise;                 ///< start_z -> peak, rest to rest
+  SCurve descend;              ///< peak -> goal_z, rest to rest
   /// Seconds until Z is at rest at goal_z.
   double end() const { return std::max(rise_start + rise.duration(), descend_start + descend.duration()); }
   /// z and its derivatives at t (seconds).
@@ -310,9 +315,9 @@ struct ZMotion {
 /// The timed motion of all three axes: XY starts at xy_start, Z per ZMotion.
 template <std::size_t P = 0>
 struct AxisMotion {
-  ViaTrajectory<P> xy;
+  ViaTrajectory<P> xy;    ///< q1, q2 (its own time starts at xy_start)
   double xy_start = 0.0;  ///< seconds XY waits at the start for Z
-  ZMotion z;
+  ZMotion z;              ///< the Z axis (motion time)
   /// Seconds until every axis is at rest at the goal.
   double duration() const { return std::max(xy_start + xy.duration(), z.end()); }
 };
@@ -374,7 +379,7 @@ inline Status scheduleZ(double xy_duration, const std::vector<HeightInterval>& i
 /// Options of planThirdAxis.
 struct ThirdAxisOptions {
   ShortcutOptions shortcut{};  ///< extra_clearance is replaced by each of room_candidates
-  ViaOptions via{};
+  ViaOptions via{};            ///< the jerk-limited timing
   /// Metres of room (ShortcutOptions::extra_clearance) the shortened path keeps for the
   /// blends; each value is tried per level and the fastest motion kept. A little room lets
   /// the blends pass corners that wrap around obstacles at speed; none keeps the path taut.
@@ -422,7 +427,7 @@ TimeBounds timeBounds(const Checker& checker, const Points& polyline, const Jerk
 /// One level tried by planThirdAxis.
 struct LevelResult {
   double level = 0.0;            ///< obstacles taller than this were kept off the tool in XY
-  Status status = Status::kNotConfigured;
+  Status status = Status::kNotConfigured;  ///< kOk, or why this level gave no motion
   double duration = 0.0;         ///< total motion time when planned, seconds
   double xy_duration = 0.0;      ///< the XY trajectory's time, seconds
   double room = 0.0;             ///< the room candidate that gave it, metres
@@ -430,15 +435,15 @@ struct LevelResult {
 
 /// What planThirdAxis gives: the chosen motion with its route, and every level tried.
 struct ThirdAxisResult {
-  Status status = Status::kNotConfigured;
-  std::vector<LevelResult> levels;
+  Status status = Status::kNotConfigured;  ///< kOk, or why no level gave a motion
+  std::vector<LevelResult> levels;         ///< every level tried, in increasing height
   std::size_t chosen = 0;          ///< index into levels
   PathResult<> path;               ///< the chosen level's grid path
   Buffer<JointVector, 0> shortened;  ///< its shortened polyline
-  ShortcutStats shortcut_stats;
-  ViaStats via_stats;
+  ShortcutStats shortcut_stats;    ///< what shortenPath did on the chosen level
+  ViaStats via_stats;              ///< what timeViaPath did on the chosen level
   std::vector<HeightInterval> intervals;  ///< the chosen motion's intervals (XY time)
-  AxisMotion<> motion;
+  AxisMotion<> motion;             ///< the chosen motion of the three axes
   TimeBounds bounds;               ///< lower bounds for the chosen motion (timeBounds)
 };
 
@@ -476,10 +481,16 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
   for (double level : levels) {
     LevelResult lr;
     lr.level = level;
-    const ToolModel<V> tool(robot, &grid, shapes, n, axis.tool_radius, clearance, level);
+    // The tool needs checks of its own only where the links' do not cover it: a tool wider than
+    // the forearm, or a shape that blocks the tool but not the links (within the forearm's
+    // capsule the links' exact C-space already keeps the tool off the rest).
+    bool tool_needed = axis.tool_radius > robot.link_radius[1];
+    for (std::size_t i = 0; i < n && !tool_needed; ++i)
+      tool_needed = shapes[i].height > level && !(shapes[i].height > axis.arm_bottom_z);
+    const ToolModel<V> tool(robot, &grid, shapes, tool_needed ? n : 0, axis.tool_radius, clearance, level);
     const BlockingOverlay overlay = tool.overlay();
     PlanHooks h = hooks;
-    h.overlay = &overlay;
+    if (tool_needed) h.overlay = &overlay;
     PathResult<> path;
     lr.status = planner.plan(start, goal, &path, h);
     const ToolChecker<typename PlannerT::Map, V> checker(planner.obstacleMap(), tool);

@@ -1,5 +1,7 @@
 #include "conversions.hpp"
 
+#include "scara_planner/names.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -244,17 +246,12 @@ sensor_msgs::JointState toJointStateMessage(const JointNames& names, const sp::T
   return msg;
 }
 
-bool parseElbow(const std::string& text, ElbowChoice* out) {
-  if (text.empty() || text == "auto") {
-    *out = ElbowChoice::kAuto;
-  } else if (text == "left") {
-    *out = ElbowChoice::kLeft;
-  } else if (text == "right") {
-    *out = ElbowChoice::kRight;
-  } else {
-    return false;
+bool parseElbow(const std::string& text, sp::Elbow* out) {
+  if (text.empty()) {
+    *out = sp::Elbow::kAuto;
+    return true;
   }
-  return true;
+  return sp::parseName(text.c_str(), out);
 }
 
 std::uint8_t errorCodeOf(sp::Status status) { return static_cast<std::uint8_t>(status); }

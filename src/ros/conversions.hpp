@@ -76,10 +76,9 @@ bool configurationFromJointState(const sensor_msgs::JointState& msg, const Joint
 sensor_msgs::JointState toJointStateMessage(const JointNames& names, const sp::TrajectoryState& state,
                                             const ros::Time& stamp);
 
-/// Joint-space goal preference for a Cartesian goal.
-enum class ElbowChoice { kLeft, kRight, kAuto };
-/// "left", "right", "auto" or "" (auto); false otherwise.
-bool parseElbow(const std::string& text, ElbowChoice* out);
+/// The wanted elbow of a Cartesian goal: "left", "right", "auto" (sp::parseName) or "" (auto);
+/// false otherwise.
+bool parseElbow(const std::string& text, sp::Elbow* out);
 
 /// The service error code of a core status (the .srv constants equal the enum values).
 std::uint8_t errorCodeOf(sp::Status status);

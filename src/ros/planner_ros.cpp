@@ -251,7 +251,7 @@ bool readParameters(const ros::NodeHandle& pnh, NodeParameters* p, std::string* 
   pnh.param("corner_cutting", cfg.search.corner_cutting, cfg.search.corner_cutting);
   std::string search = sp::toString(cfg.search.algorithm);
   pnh.param<std::string>("search", search, search);
-  if (!sp::parseSearchAlgorithm(search, &cfg.search.algorithm)) {
+  if (!sp::parseName(search.c_str(), &cfg.search.algorithm)) {
     *error = "parameter search = '" + search + "' must be auto, astar or jump_point";
     return false;
   }
@@ -574,7 +574,7 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
       out.detail = "goal cell " + std::to_string(path_.goal_cell);
     return out;
   }
-  // The core trajectory layer, as scara_plan runs it (src/scenario_runner.hpp).
+  // The core trajectory layer, as scara_plan runs it (scara_planner/pipeline.hpp).
   sp::SmoothedPath smoothed;
   sp::smoothPath(planner_.obstacleMap(), path_.waypoints, params_.limits, &smoothed, stop);
   if (smoothed.status == sp::Status::kStopped) {
@@ -601,21 +601,18 @@ PlannerRos::PlanOutcome PlannerRos::planLocked(const sp::JointVector& start, con
   return out;
 }
 
-sp::CartesianGoalChoice PlannerRos::cartesianGoalsLocked(const geometry_msgs::Point& goal, ElbowChoice elbow,
+sp::CartesianGoalChoice PlannerRos::cartesianGoalsLocked(const geometry_msgs::Point& goal, sp::Elbow elbow,
                                                          std::string* detail) const {
-  const sp::ElbowPreference preference = elbow == ElbowChoice::kLeft    ? sp::ElbowPreference::kLeft
-                                         : elbow == ElbowChoice::kRight ? sp::ElbowPreference::kRight
-                                                                        : sp::ElbowPreference::kAuto;
-  // The same choice as scara_plan's goal_xy (src/scenario_runner.hpp).
+  // The same choice as scara_plan's goal_xy (scara_planner/pipeline.hpp).
   sp::CartesianGoalChoice choice = sp::chooseCartesianGoals(
-      params_.planner.robot, planner_.obstacleMap(), sp::Point2(goal.x, goal.y), preference, "goal_position");
+      params_.planner.robot, planner_.obstacleMap(), sp::Point2(goal.x, goal.y), elbow, "goal_position");
   if (choice.status != sp::Status::kOk)
     *detail = (choice.qualifier.empty() ? "" : choice.qualifier.substr(1) + ": ") + choice.detail;
   return choice;
 }
 
 PlannerRos::PlanOutcome PlannerRos::planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal,
-                                                         ElbowChoice elbow, const sp::StopPredicate& stop,
+                                                         sp::Elbow elbow, const sp::StopPredicate& stop,
                                                          sp::JointVector* goal_q) {
   PlanOutcome out;
   const sp::CartesianGoalChoice choice = cartesianGoalsLocked(goal, elbow, &out.detail);
@@ -671,7 +668,7 @@ PlannerRos::ThirdAxisOutcome PlannerRos::planThirdAxisLocked(const sp::JointVect
 
 PlannerRos::ThirdAxisOutcome PlannerRos::planThirdAxisToPositionLocked(const sp::JointVector& start, double start_z,
                                                                        const geometry_msgs::Point& goal, double goal_z,
-                                                                       ElbowChoice elbow,
+                                                                       sp::Elbow elbow,
                                                                        const sp::StopPredicate& stop) {
   ThirdAxisOutcome out;
   const sp::CartesianGoalChoice choice = cartesianGoalsLocked(goal, elbow, &out.detail);
@@ -793,7 +790,7 @@ bool PlannerRos::planCallback(scara_planner::Plan::Request& req, PlanReply& repl
   };
 
   // The request's shape first: one goal, a known elbow (doc/ros.md, "Goals").
-  ElbowChoice elbow;
+  sp::Elbow elbow;
   if (!parseElbow(req.elbow, &elbow))
     return fail(sp::Status::kInvalidArgument, "elbow '" + req.elbow + "' must be left, right, auto or empty (= auto)");
   const auto& p = req.goal_position;

@@ -3,7 +3,7 @@
 // trajectory, markers and the C-space, optionally simulates execution, and replans when new
 // obstacles block the trajectory being executed. Trajectories come from the core's trajectory
 // layer exactly as scara_plan makes them (grid path -> shortenPath -> blendPath ->
-// timeParameterize, via smoothPath in src/scenario_runner.hpp), sampled every sample_period.
+// timeParameterize, via smoothPath in scara_planner/pipeline.hpp), sampled every sample_period.
 // Topics and the service live on the public
 // handle so that they can be remapped. One mutex guards every piece of planning state; the
 // callbacks may run on several spinner threads.
@@ -25,7 +25,9 @@
 #include "markers.hpp"
 #include "messages.hpp"
 #include "plan_reply.hpp"
-#include "scenario_runner.hpp"  // smoothPath, chooseCartesianGoals: the pipeline scara_plan runs
+#include "scara_planner/names.hpp"
+#include "scara_planner/pipeline.hpp"  // smoothPath, chooseCartesianGoals: the pipeline scara_plan runs
+#include "scara_planner/third_axis.hpp"
 
 namespace scara_planner_ros {
 
@@ -155,19 +157,19 @@ class PlannerRos {
   PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal, const sp::StopPredicate& stop);
   /// The IK solutions of a Cartesian goal to plan (sp::chooseCartesianGoals, as scara_plan's
   /// goal_xy); on failure *detail says why.
-  sp::CartesianGoalChoice cartesianGoalsLocked(const geometry_msgs::Point& goal, ElbowChoice elbow,
+  sp::CartesianGoalChoice cartesianGoalsLocked(const geometry_msgs::Point& goal, sp::Elbow elbow,
                                                std::string* detail) const;
   /// Plans to the best IK solution of a Cartesian goal.
   /// (chooseCartesianGoals, then every valid solution of the wanted elbow is planned and the
   /// fastest trajectory kept, as scara_plan does).
-  PlanOutcome planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal, ElbowChoice elbow,
+  PlanOutcome planToPositionLocked(const sp::JointVector& start, const geometry_msgs::Point& goal, sp::Elbow elbow,
                                    const sp::StopPredicate& stop, sp::JointVector* goal_q);
   /// sp::planThirdAxis from (start, start_z) to (goal, goal_z) against the current obstacles.
   ThirdAxisOutcome planThirdAxisLocked(const sp::JointVector& start, double start_z, const sp::JointVector& goal,
                                        double goal_z, const sp::StopPredicate& stop);
   /// The same to the fastest valid IK solution of a Cartesian goal (as planToPositionLocked).
   ThirdAxisOutcome planThirdAxisToPositionLocked(const sp::JointVector& start, double start_z,
-                                                 const geometry_msgs::Point& goal, double goal_z, ElbowChoice elbow,
+                                                 const geometry_msgs::Point& goal, double goal_z, sp::Elbow elbow,
                                                  const sp::StopPredicate& stop);
   /// The samples of a trajectory (every sample_period, the last one at the goal) as a message.
   trajectory_msgs::JointTrajectory trajectoryMessage(const sp::Trajectory<>& trajectory) const;

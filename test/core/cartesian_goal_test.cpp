@@ -176,7 +176,7 @@ goal_xy: [0.3, 0.3]
   for (const GoalCandidate& c : r.goal_candidates) EXPECT_EQ(c.status, Status::kGoalInCollision);
 }
 
-TEST(CartesianGoalTest, JerkLimitsAreRejectedNotIgnored) {
+TEST(CartesianGoalTest, JerkLimitsAreHonouredNotIgnored) {
   const RunReport r = runScenario(parse(std::string(kReferenceYaml) + R"(goal_deg: [117, 117]
 limits:
   max_velocity_deg_s: [300, 400]
@@ -184,9 +184,20 @@ limits:
   max_jerk_deg_s3: [10000, 10000]
 )"),
                                   RunOptions{});
-  EXPECT_EQ(r.status, Status::kInvalidArgument);
-  EXPECT_NE(r.message.find("max_jerk_deg_s3"), std::string::npos);
-  EXPECT_EQ(exitCodeOf(r.status), 2);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  ASSERT_TRUE(r.third_axis.has_value());
+  const AxisMotion<>& m = r.third_axis->result.motion;
+  const double v[2] = {300, 400}, a[2] = {1000, 1500};
+  for (int i = 0; i < 2; ++i) EXPECT_DOUBLE_EQ(m.xy.limits().max_jerk[i], degToRad(10000.0));
+  for (double t = 0.0; t <= m.duration(); t += 1e-4) {
+    const AxisState s = evaluate(m, t);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_LE(std::fabs(radToDeg(s.joints.qd[i])), v[i] * (1 + 1e-9));
+      ASSERT_LE(std::fabs(radToDeg(s.joints.qdd[i])), a[i] * (1 + 1e-9));
+      ASSERT_LE(std::fabs(radToDeg(s.joints.qddd[i])), 10000.0 * (1 + 1e-9));
+    }
+  }
+  EXPECT_EQ(evaluate(m, m.duration()).joints.q, JointVector(degToRad(117.0), degToRad(117.0)));
 }
 
 TEST(CartesianGoalTest, LimitsAndClearanceKeysAreHonoured) {
@@ -356,7 +367,7 @@ TEST(ScenarioRunTest, RandomCartesianScenes) {
     const Point2 tip = forwardKinematics(sc.robot, JointVector(ang(rng), ang(rng))).tip;
     sc.goal.reset();
     sc.goal_xy = tip;
-    sc.elbow = static_cast<ElbowPreference>(trial % 3);
+    sc.elbow = static_cast<Elbow>(trial % 3);
     const RunReport r = runScenario(sc, RunOptions{});
     if (r.status != Status::kOk) continue;
     ++ok;

@@ -12,7 +12,7 @@
 #include "independent_check.hpp"
 #include "markers.hpp"
 #include "plan_reply.hpp"
-#include "scenario_runner.hpp"
+#include "scara_planner/pipeline.hpp"
 
 namespace spr = scara_planner_ros;
 namespace sp = scara_planner;
@@ -283,13 +283,13 @@ TEST(ErrorCodes, OneDistinctCodePerStatusWithItsKey) {
 }
 
 TEST(Elbow, Parses) {
-  spr::ElbowChoice e;
+  sp::Elbow e;
   EXPECT_TRUE(spr::parseElbow("", &e));
-  EXPECT_EQ(e, spr::ElbowChoice::kAuto);
+  EXPECT_EQ(e, sp::Elbow::kAuto);
   EXPECT_TRUE(spr::parseElbow("left", &e));
-  EXPECT_EQ(e, spr::ElbowChoice::kLeft);
+  EXPECT_EQ(e, sp::Elbow::kLeft);
   EXPECT_TRUE(spr::parseElbow("right", &e));
-  EXPECT_EQ(e, spr::ElbowChoice::kRight);
+  EXPECT_EQ(e, sp::Elbow::kRight);
   EXPECT_FALSE(spr::parseElbow("Left", &e));
   EXPECT_FALSE(spr::parseElbow("up", &e));
 }
