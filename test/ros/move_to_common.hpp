@@ -33,9 +33,18 @@ struct JointStates {
   std::mutex m;
   std::vector<Sample> samples;
   void onState(const sensor_msgs::JointState::ConstPtr& msg) {
-    if (msg->position.size() != 2) return;
+    // joint1 and joint2 by name (the node's joint_states also carry the parked quill; the fake
+    // controller's only the two).
+    std::vector<double> q, v;
+    for (const char* name : {"joint1", "joint2"})
+      for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+        if (msg->name[i] == name) {
+          q.push_back(msg->position[i]);
+          v.push_back(i < msg->velocity.size() ? msg->velocity[i] : 0.0);
+        }
+    if (q.size() != 2) return;
     std::lock_guard<std::mutex> l(m);
-    samples.push_back(Sample{ros::WallTime::now(), msg->header.stamp, msg->position, msg->velocity});
+    samples.push_back(Sample{ros::WallTime::now(), msg->header.stamp, q, v});
   }
   std::vector<double> last() {
     std::lock_guard<std::mutex> l(m);

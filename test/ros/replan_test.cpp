@@ -28,8 +28,13 @@ struct Recorder {
   }
   void onState(const sensor_msgs::JointState::ConstPtr& msg) {
     std::lock_guard<std::mutex> l(m);
-    // joint_states names are joint1, joint2 in this order (the node's parameters).
-    states.emplace_back(ros::WallTime::now(), msg->position);
+    // joint1 and joint2 by name (the node's joint_states also carry the parked quill).
+    std::vector<double> q;
+    for (const char* name : {"joint1", "joint2"})
+      for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+        if (msg->name[i] == name) q.push_back(msg->position[i]);
+    if (q.size() != 2) return;
+    states.emplace_back(ros::WallTime::now(), q);
     stamps.push_back(msg->header.stamp);
   }
   std::vector<double> lastState() {
