@@ -56,14 +56,7 @@ double jumpTime(const PlannerT& planner, const Cell3& c, const JointVector& a, c
   (void)SCurve::make(top - c.start_z, zl, &up);
   (void)SCurve::make(top - c.goal_z, zl, &down);
   const JointVector d = b - a;
-  AxisLimits sl{1e300, 1e300, 1e300};
-  for (int i = 0; i < 2; ++i) {
-    if (d[i] == 0.0) continue;
-    sl.velocity = std::min(sl.velocity, lim.max_velocity[i] / std::fabs(d[i]));
-    sl.acceleration = std::min(sl.acceleration, lim.max_acceleration[i] / std::fabs(d[i]));
-    sl.jerk = std::min(sl.jerk, lim.max_jerk[i] / std::fabs(d[i]));
-  }
-  (void)SCurve::make(1.0, sl, &move);
+  (void)SCurve::make(1.0, straightMoveLimits(d, lim), &move);
   const double o_up = arch ? up.duration() - up.timeAt(0.8 * (top - c.start_z)) : 0.0;
   const double o_down = arch ? down.timeAt(0.2 * (top - c.goal_z)) : 0.0;
   const double t_move = up.duration() - o_up;
@@ -100,16 +93,8 @@ double jumpViaTime(const PlannerT& planner, const Cell3& c, const JointVector& a
                          map.options().clearance, top);
   *collides = false;
   for (const auto& seg : {std::make_pair(a, v), std::make_pair(v, b)}) {
-    const JointVector d = seg.second - seg.first;
-    AxisLimits sl{1e300, 1e300, 1e300};
-    for (int i = 0; i < 2; ++i) {
-      if (d[i] == 0.0) continue;
-      sl.velocity = std::min(sl.velocity, lim.max_velocity[i] / std::fabs(d[i]));
-      sl.acceleration = std::min(sl.acceleration, lim.max_acceleration[i] / std::fabs(d[i]));
-      sl.jerk = std::min(sl.jerk, lim.max_jerk[i] / std::fabs(d[i]));
-    }
     SCurve move;
-    (void)SCurve::make(1.0, sl, &move);
+    (void)SCurve::make(1.0, straightMoveLimits(seg.second - seg.first, lim), &move);
     t += move.duration();
     *collides = *collides || !map.motionFree(seg.first, seg.second) || !tool.motionFree(seg.first, seg.second);
   }

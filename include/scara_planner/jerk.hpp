@@ -210,6 +210,22 @@ struct JerkLimits {
   return Status::kOk;
 }
 
+/// The limits of the parameter sigma in [0, 1] of the straight joint move q = a + sigma d:
+/// each joint's limit over |d_i|, the least over the joints that move (an infinite limit when
+/// d is zero). A rest-to-rest SCurve of distance 1 under them is the time-optimal straight move.
+inline AxisLimits straightMoveLimits(const JointVector& d, const JerkLimits& l) {
+  const double inf = std::numeric_limits<double>::infinity();
+  AxisLimits s{inf, inf, inf};
+  for (int i = 0; i < 2; ++i) {
+    if (d[i] == 0.0) continue;
+    const double m = std::fabs(d[i]);
+    s.velocity = std::min(s.velocity, l.max_velocity[i] / m);
+    s.acceleration = std::min(s.acceleration, l.max_acceleration[i] / m);
+    s.jerk = std::min(s.jerk, l.max_jerk[i] / m);
+  }
+  return s;
+}
+
 /// Options of timeViaPath.
 struct ViaOptions {
   /// Metres: each blend is checked as chords with the checker's clearance plus the chords'

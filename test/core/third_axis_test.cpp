@@ -310,15 +310,13 @@ TEST(ThirdAxis, StandardCycleBeatsRestToRestJumpByFifteenPercent) {
   expectToolAndLinksClear(r.motion, su.planner.obstacleMap().robot(), su.shapes, axis, 1e-4);
   EXPECT_DOUBLE_EQ(r.motion.z.peak, 0.025);
   // Jump with no arch: rest-to-rest 25 mm up, the straight joint move, 25 mm down.
+  // Jump's straight move takes at least as long as its slowest joint alone (a lower bound from
+  // the joints' own limits, so the comparison only gets harder for the planner).
   const JerkLimits l;
   const JointVector d = b - a;
-  AxisLimits line{1e300, 1e300, 1e300};
-  for (int i = 0; i < 2; ++i) {
-    line.velocity = std::min(line.velocity, l.max_velocity[i] / std::fabs(d[i]));
-    line.acceleration = std::min(line.acceleration, l.max_acceleration[i] / std::fabs(d[i]));
-    line.jerk = std::min(line.jerk, l.max_jerk[i] / std::fabs(d[i]));
-  }
-  const double jump = 2.0 * restToRestTime(0.025, defaultZLimits()) + restToRestTime(1.0, line);
+  double move = 0.0;
+  for (int i = 0; i < 2; ++i) move = std::max(move, restToRestTime(d[i], l.axis(i)));
+  const double jump = 2.0 * restToRestTime(0.025, defaultZLimits()) + move;
   EXPECT_LE(r.motion.duration(), 0.85 * jump);
 }
 
