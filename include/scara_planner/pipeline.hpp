@@ -5,7 +5,8 @@
 // Host code (std::string, std::vector); not part of the umbrella header.
 #pragma once
 
-#include <sstream>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -159,33 +160,27 @@ struct CartesianGoalChoice {
 template <typename Map>
 CartesianGoalChoice chooseCartesianGoals(const Robot& robot, const Map& map, const Point2& xy, Elbow elbow,
                                          const std::string& goal_name) {
-  auto degPair = [](const JointVector& q) {
-    std::ostringstream s;
-    s.precision(6);
-    s << "(" << radToDeg(q.x()) << ", " << radToDeg(q.y()) << ") deg";
-    return s.str();
+  // Numbers as a stream prints them by default (6 significant digits).
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return std::string(b);
   };
-  auto metres = [](double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v << " m";
-    return s.str();
-  };
+  auto degPair = [&](const JointVector& q) { return "(" + num(radToDeg(q.x())) + ", " + num(radToDeg(q.y())) + ") deg"; };
+  auto metres = [&](double v) { return num(v) + " m"; };
   CartesianGoalChoice out;
   const IkResult ik = inverseKinematics(robot, xy);
   if (ik.status != Status::kOk || ik.count == 0) {
     const double l1 = robot.link_length[0], l2 = robot.link_length[1];
     out.status = ik.status == Status::kInvalidArgument ? Status::kInvalidArgument : Status::kGoalUnreachable;
-    std::ostringstream m;
-    m << goal_name << " (" << xy.x() << ", " << xy.y() << ") is " << metres(xy.norm())
-      << " from the base, outside the reach annulus [" << metres(std::fabs(l1 - l2)) << ", " << metres(l1 + l2)
-      << "]";
-    out.detail = m.str();
+    out.detail = goal_name + " (" + num(xy.x()) + ", " + num(xy.y()) + ") is " + metres(xy.norm()) +
+                 " from the base, outside the reach annulus [" + metres(std::fabs(l1 - l2)) + ", " +
+                 metres(l1 + l2) + "]";
     return out;
   }
   const bool any_elbow = elbow == Elbow::kAuto || ik.count == 1;
   const Elbow wanted = elbow == Elbow::kLeft ? Elbow::kLeft : Elbow::kRight;
-  std::ostringstream why;
+  std::string why;
   bool other_valid = false;
   for (int i = 0; i < ik.count; ++i) {
     GoalCandidate c;
@@ -196,8 +191,8 @@ CartesianGoalChoice chooseCartesianGoals(const Robot& robot, const Map& map, con
     const bool wanted_elbow = any_elbow || c.elbow == wanted;
     if (c.status == Status::kOk && wanted_elbow) out.to_plan.push_back(out.candidates.size());
     else if (c.status == Status::kOk) other_valid = true;
-    why << (i == 0 ? "" : "; ") << toString(c.elbow) << " solution " << degPair(c.q)
-        << (c.status == Status::kGoalOutOfLimits ? " is outside the joint limits"
+    why += std::string(i == 0 ? "" : "; ") + toString(c.elbow) + " solution " + degPair(c.q) +
+           (c.status == Status::kGoalOutOfLimits ? " is outside the joint limits"
             : c.status == Status::kGoalInCollision ? " collides"
             : wanted_elbow ? " is valid" : " is valid but not the requested elbow");
     out.candidates.push_back(c);
@@ -205,7 +200,7 @@ CartesianGoalChoice chooseCartesianGoals(const Robot& robot, const Map& map, con
   if (out.to_plan.empty()) {
     out.status = Status::kGoalNoValidSolution;
     if (!any_elbow) out.qualifier = std::string(" with elbow ") + toString(wanted);
-    out.detail = why.str() + (other_valid ? " (use elbow: auto)" : "");
+    out.detail = why + (other_valid ? " (use elbow: auto)" : "");
   }
   return out;
 }
