@@ -295,7 +295,7 @@ class ViaTrajectory {
   double blendTime(std::size_t k) const { return ramp_[k].duration(); }
   /// Velocity of segment k (1..n), rad/s; zero outside 1..n.
   JointVector segmentVelocity(std::size_t k) const {
-    if (k == 0 || k >= points_.size()) return JointVector::Zero();
+    if (k == 0 || k >= points_.size() || seg_time_[k] == 0.0) return JointVector::Zero();
     return (points_[k] - points_[k - 1]) / seg_time_[k];
   }
   /// Number of vertices where the arm comes to rest, the two ends excluded.
@@ -464,10 +464,6 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
       const double f = slow[k] > 0.0 ? slow[k] : 1.0;
       T[k] = fullTime(P[k] - P[k - 1]) / f;
     }
-    auto vel = [&](std::size_t k) -> JointVector {
-      if (k == 0 || k >= n || T[k] == 0.0) return JointVector::Zero();
-      return (P[k] - P[k - 1]) / T[k];
-    };
     // Each segment's time: the least at or above its velocity-limited time that holds half of
     // each neighbouring blend, the neighbours' times fixed (bisection), segment after segment
     // until no time changes; then every constraint is checked again.
@@ -476,8 +472,8 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
     for (std::size_t k = 0; k < n; ++k) tmin[k] = T[k];
     auto needOf = [&](std::size_t k, double tk) {
       const JointVector vk = tk > 0.0 ? JointVector((P[k] - P[k - 1]) / tk) : JointVector::Zero();
-      return 0.5 * (detail::blendRamp(vk - vel(k - 1), limits).duration() +
-                    detail::blendRamp(vel(k + 1) - vk, limits).duration());
+      return 0.5 * (detail::blendRamp(vk - out->segmentVelocity(k - 1), limits).duration() +
+                    detail::blendRamp(out->segmentVelocity(k + 1) - vk, limits).duration());
     };
     // dirty[k]: a neighbour of segment k changed since k was last solved.
     Buffer<std::uint8_t, MaxPoints> dirty;
@@ -510,7 +506,7 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
     // Whatever the sweeps left, times only grow from here until every segment holds its blends.
     settled = false;
     for (int it = 0; it < 20000 && !settled; ++it) {
-      for (std::size_t k = 0; k < n; ++k) R[k] = detail::blendRamp(vel(k + 1) - vel(k), limits);
+      for (std::size_t k = 0; k < n; ++k) R[k] = detail::blendRamp(out->segmentVelocity(k + 1) - out->segmentVelocity(k), limits);
       settled = true;
       for (std::size_t k = 1; k < n; ++k) {
         const double need = 0.5 * (R[k - 1].duration() + R[k].duration());
@@ -550,11 +546,6 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
     }
     const Status s = build();
     if (s != Status::kOk) return s;
-    const std::size_t n = P.size();
-    auto vel = [&](std::size_t k) -> JointVector {
-      if (k == 0 || k >= n || T[k] == 0.0) return JointVector::Zero();
-      return (P[k] - P[k - 1]) / T[k];
-    };
     // Certify the blends of the corners (approach vertices are collinear: their blends stay
     // on the segment, like those of stops).
     bool all_free = true;
@@ -562,7 +553,7 @@ Status timeVia(const Checker& checker, const Buffer<JointVector, MaxPoints>& D,
       if (scale[i] == 0.0) continue;
       const std::size_t k = at[i];
       const double b = R[k].duration();
-      const JointVector dv = vel(k + 1) - vel(k);
+      const JointVector dv = out->segmentVelocity(k + 1) - out->segmentVelocity(k);
       if (b == 0.0 || dv.isZero(0.0)) continue;
       const double acc = dv.norm() * R[k].peakRate();  // bound on |q''| in the blend
       int m = 1;
