@@ -476,17 +476,21 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
 
+  // The tool needs checks of its own only where the links' do not cover it: a tool wider than
+  // the forearm, or a shape that blocks the tool but not the links (within the forearm's
+  // capsule the links' exact C-space already keeps the tool off the rest).
+  auto toolNeeded = [&](double level) {
+    bool needed = axis.tool_radius > robot.link_radius[1];
+    for (std::size_t i = 0; i < n && !needed; ++i)
+      needed = shapes[i].height > level && !(shapes[i].height > axis.arm_bottom_z);
+    return needed;
+  };
   Status last_failure = Status::kNoPath;
   double best = std::numeric_limits<double>::infinity();
   for (double level : levels) {
     LevelResult lr;
     lr.level = level;
-    // The tool needs checks of its own only where the links' do not cover it: a tool wider than
-    // the forearm, or a shape that blocks the tool but not the links (within the forearm's
-    // capsule the links' exact C-space already keeps the tool off the rest).
-    bool tool_needed = axis.tool_radius > robot.link_radius[1];
-    for (std::size_t i = 0; i < n && !tool_needed; ++i)
-      tool_needed = shapes[i].height > level && !(shapes[i].height > axis.arm_bottom_z);
+    const bool tool_needed = toolNeeded(level);
     const ToolModel<V> tool(robot, &grid, shapes, tool_needed ? n : 0, axis.tool_radius, clearance, level);
     const BlockingOverlay overlay = tool.overlay();
     PlanHooks h = hooks;
@@ -532,7 +536,6 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
         out->via_stats = cand.via_stats;
         out->intervals = cand.intervals;
         out->motion = cand.motion;
-        out->bounds = timeBounds(checker, cand.shortened, limits, start_z, goal_z, z_limits);
       }
     }
     lr.status = level_status;
@@ -541,8 +544,13 @@ Status planThirdAxis(PlannerT& planner, const BasicShape<V>* shapes, std::size_t
     if (lr.status == Status::kStopped) break;
   }
   // With no level planned, the most permissive level's failure (the last) says most.
-  out->status = best < std::numeric_limits<double>::infinity() ? Status::kOk : last_failure;
-  return out->status;
+  if (!(best < std::numeric_limits<double>::infinity())) return out->status = last_failure;
+  // The bounds of the chosen motion, with the checker its level planned with.
+  const double level = out->levels[out->chosen].level;
+  const ToolModel<V> tool(robot, &grid, shapes, toolNeeded(level) ? n : 0, axis.tool_radius, clearance, level);
+  const ToolChecker<typename PlannerT::Map, V> checker(planner.obstacleMap(), tool);
+  out->bounds = timeBounds(checker, out->shortened, limits, start_z, goal_z, z_limits);
+  return out->status = Status::kOk;
 }
 
 }  // namespace scara_planner
