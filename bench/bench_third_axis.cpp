@@ -4,8 +4,8 @@
 // has covered 80 % of its height and the descent starts as early before the move ends), all
 // under the same limits. Jump's straight move is checked for the links (the map) and for the
 // tool at the gate height; a Jump that collides is reported as such at every gate height tried.
-// Also the reference case's jerk-limited duration against its lower bounds. Wall-clock time of
-// planThirdAxis is the best of `--reps` runs (default 20).
+// Also the reference case's jerk-limited duration against its lower bounds at 6, 2, 1 and
+// 0.5 deg. Wall-clock time of planThirdAxis is the best of `--reps` runs (default 20).
 //   bench_third_axis [--reps N]
 #include <chrono>
 #include <cstdio>
@@ -201,21 +201,26 @@ int main(int argc, char** argv) {
   runCell(cycle, reps);
   runCell(column, reps);
 
-  // The reference case (planar): jerk-limited duration against its bounds.
-  PlannerConfig cfg;
-  cfg.cspace.link_underside_z = axis.arm_bottom_z;
-  Planner<> planner;
-  std::vector<Shape> ref{Shape::makeCircle(0.35, 0.40, 0.08), Shape::makeCircle(0.20, -0.42, 0.06)};
-  if (planner.configure(cfg) != Status::kOk || planner.setObstacles(ref.data(), ref.size()) != Status::kOk) return 1;
-  ThirdAxisResult r;
-  const JointVector s(degToRad(-117.0), degToRad(-117.0)), g(degToRad(117.0), degToRad(117.0));
-  if (planThirdAxis(planner, ref.data(), ref.size(), axis, s, 0.0, g, 0.0, JerkLimits{}, defaultZLimits(),
-                    ThirdAxisOptions{}, &r) != Status::kOk)
-    return 1;
-  std::printf("\nreference case, jerk-limited: %.4f s; accel-limited layer on the same polyline %.4f s; "
-              "rest-to-rest J1 %.4f s, J2 %.4f s; ratio to the largest bound %.4f; blends %zu, stops %zu\n",
-              r.motion.duration(), r.bounds.accel_limited, r.bounds.joint_rest_to_rest[0],
-              r.bounds.joint_rest_to_rest[1], r.motion.duration() / r.bounds.largest(), r.via_stats.corners,
-              r.via_stats.stops);
+  // The reference case (planar): jerk-limited duration against its bounds, on the reference
+  // grid (6 deg) and finer ones.
+  std::printf("\n");
+  for (double step : {6.0, 2.0, 1.0, 0.5}) {
+    PlannerConfig cfg;
+    cfg.step = {degToRad(step), degToRad(step)};
+    cfg.cspace.link_underside_z = axis.arm_bottom_z;
+    Planner<> planner;
+    std::vector<Shape> ref{Shape::makeCircle(0.35, 0.40, 0.08), Shape::makeCircle(0.20, -0.42, 0.06)};
+    if (planner.configure(cfg) != Status::kOk || planner.setObstacles(ref.data(), ref.size()) != Status::kOk) return 1;
+    ThirdAxisResult r;
+    const JointVector s(degToRad(-117.0), degToRad(-117.0)), g(degToRad(117.0), degToRad(117.0));
+    if (planThirdAxis(planner, ref.data(), ref.size(), axis, s, 0.0, g, 0.0, JerkLimits{}, defaultZLimits(),
+                      ThirdAxisOptions{}, &r) != Status::kOk)
+      return 1;
+    std::printf("reference case at %g deg, jerk-limited: %.4f s; accel-limited layer on the same polyline %.4f s; "
+                "rest-to-rest J1 %.4f s, J2 %.4f s; ratio to the largest bound %.4f; corners %zu, stops %zu\n",
+                step, r.motion.duration(), r.bounds.accel_limited, r.bounds.joint_rest_to_rest[0],
+                r.bounds.joint_rest_to_rest[1], r.motion.duration() / r.bounds.largest(), r.via_stats.corners,
+                r.via_stats.stops);
+  }
   return 0;
 }
