@@ -152,7 +152,7 @@ RunReport runScenario(const Scenario& scenario, const RunOptions& options) {
   }
   // A Z axis, or jerk limits: the run goes through planThirdAxis. Without a Z axis it is planar:
   // a stroke of [0, 0] under links at height 0, and (heights need a stroke) every obstacle is
-  // full height, so the links see exactly today's obstacles and the tool adds nothing.
+  // full height, so the links see the same obstacles as in a planar run and the tool adds nothing.
   if (scenario.z_axis || (scenario.limits && scenario.limits->max_jerk)) {
     ThirdAxisRun ta;
     ta.has_z = static_cast<bool>(scenario.z_axis);
