@@ -212,6 +212,24 @@ inline double segmentSignedDistance(const Point2* v, std::size_t n, bool keep_in
   return -std::max(depth, std::numeric_limits<double>::min());
 }
 
+/// Is segmentSignedDistance(v, n, keep_in, a, b) > need (need >= 0)? The same answer for less:
+/// an edge whose bounding box lies farther than need from the segment's is not measured.
+inline bool segmentClearBy(const Point2* v, std::size_t n, bool keep_in, const Point2& a, const Point2& b,
+                           double need) {
+  const Point2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  const double need2 = need * need;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& p = v[i];
+    const Point2& q = v[(i + 1) % n];
+    const double gx = std::max({0.0, std::min(p.x(), q.x()) - hi.x(), lo.x() - std::max(p.x(), q.x())});
+    const double gy = std::max({0.0, std::min(p.y(), q.y()) - hi.y(), lo.y() - std::max(p.y(), q.y())});
+    if (gx * gx + gy * gy > need2) continue;  // the boxes' gap bounds the distance from below
+    if (!(detail::segmentSegmentDistance(a, b, p, q) > need)) return false;
+  }
+  // Every edge is farther than need >= 0: the segment lies wholly on one side.
+  return crossingInside(v, n, a) == keep_in;
+}
+
 /// Does the link axis [a, b] inflated by delta collide with the polygon (see the file comment)?
 inline bool segmentCollides(const Point2* v, std::size_t n, bool keep_in, const Point2& a, const Point2& b,
                             double delta) {

@@ -237,6 +237,7 @@ bool polygonMotionFree(const Robot& robot, const BasicShape<V>& s, double cleara
   int evaluations = 0;
   // Vertex positions and velocities in the forearm's frame at one instant.
   Point2 pos[V > 0 ? V : 1], vel[V > 0 ? V : 1];
+  double dist[V > 0 ? V : 1];  // each edge's distance from the forearm at the span's middle
   while (top > 0) {
     const Span sp = stack[--top];
     const double tm = 0.5 * (sp.t0 + sp.t1), h = 0.5 * (sp.t1 - sp.t0);
@@ -252,13 +253,18 @@ bool polygonMotionFree(const Robot& robot, const BasicShape<V>& s, double cleara
       vel[i] = -w * Point2(-pos[i].y(), pos[i].x()) - r_e;
     }
     double m = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) m = std::min(m, detail::segmentSegmentDistance(f0, f1, pos[i], pos[(i + 1) % n]));
+    for (std::size_t i = 0; i < n; ++i) {
+      dist[i] = detail::segmentSegmentDistance(f0, f1, pos[i], pos[(i + 1) % n]);
+      m = std::min(m, dist[i]);
+    }
     m -= delta;
     if (m < 0.0) return false;  // a witness
     if (m - speed * h >= 0.0) continue;
-    // The second-order bound, for the spans the first-order one cannot settle.
+    // The second-order bound, for the edges the first-order one cannot settle (each edge that
+    // keeps clear by either bound keeps clear over the whole span).
     double second = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n && second - delta - 0.5 * m2 * h * h >= 0.0; ++i) {
+      if (dist[i] - delta - speed * h >= 0.0) continue;
       const std::size_t j = (i + 1) % n;
       // The hull of the four swept ends: the forearm's distance to it (0 when it meets it).
       const Point2 q[4] = {pos[i] - h * vel[i], pos[i] + h * vel[i], pos[j] + h * vel[j], pos[j] - h * vel[j]};

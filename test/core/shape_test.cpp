@@ -129,7 +129,9 @@ TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
     EXPECT_EQ(map.clearanceAt(pose, &id, &link), scan_clear) << q;
     // Overlaps tie (a crossing link's depth is a lower bound, the same for several boxes): the
     // obstacle is unique only for a positive clearance.
-    if (scan_clear > 0.0) EXPECT_EQ(id, scan_id) << q;
+    if (scan_clear > 0.0) {
+      EXPECT_EQ(id, scan_id) << q;
+    }
   }
   // Both answers occur, so the comparison means something.
   EXPECT_GT(free_motions, 10);

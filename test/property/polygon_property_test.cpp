@@ -334,6 +334,56 @@ TEST(PolygonProperty, RandomPolygonScenesAgreeWithReference) {
   }
 }
 
+// Long straight motions (up to 120 deg per joint, what shortening tries), each shape on its
+// own: a motion the core proves free is proven free by the reference, and a motion the
+// reference finds a collision on is refused. Motions the reference proves clear by 1 mm are
+// also proven free by the core (its bounds are not hopelessly loose).
+TEST(PolygonProperty, LongMotionsTheCoreProvesFreeAreFreeByTheReference) {
+  const BatchParams prm = g_params;
+  int proven = 0, refused = 0, clear_by_a_mm = 0, clear_proven = 0, failures = 0;
+  for (int i = prm.first; i < prm.first + prm.cases && failures < 10; ++i) {
+    const std::uint64_t case_seed = splitmix(prm.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(i));
+    const Case k = makeCase(case_seed, 6.0);
+    const sp::Robot& r = k.cfg.robot;
+    const double clr = k.cfg.cspace.clearance;
+    const ref::RefRobot rr = toRef(r);
+    ShapeGen g(case_seed ^ 0xA5A5A5A5ull);
+    for (const SceneShape& s : k.scene.shapes) {
+      if (s.kind == 'o') continue;  // circles have their own closed-form check and tests
+      ref::RefWorld one;
+      one.polygons.push_back(s.poly);
+      for (int m = 0; m < 8; ++m) {
+        const sp::JointVector a(g.u(r.limits[0].lower, r.limits[0].upper), g.u(r.limits[1].lower, r.limits[1].upper));
+        const sp::JointVector d(sp::degToRad(g.u(-120.0, 120.0)), sp::degToRad(g.u(-120.0, 120.0)));
+        const sp::JointVector b = a + d;
+        const bool core_free = sp::motionFree(r, s.core, clr, a, b);
+        const ref::RefSegmentCheck c = ref::refCheckSegment(rr, one, clr, a.x(), a.y(), b.x(), b.y());
+        const bool witness = !c.collision_free && !c.work_cap_hit;
+        if (core_free) ++proven;
+        else ++refused;
+        if (c.collision_free && c.min_margin_lower_bound > 1e-3) {
+          ++clear_by_a_mm;
+          if (core_free) ++clear_proven;
+        }
+        if (core_free && witness) {
+          ++failures;
+          ADD_FAILURE() << "case " << i << " motion " << m << ": the core proves free what collides at t = "
+                        << c.witness_t << " (margin " << c.witness_margin << ")\n  " << describe(k) << "\n  a=("
+                        << a.x() << ", " << a.y() << ") b=(" << b.x() << ", " << b.y() << ") shape " << s.kind;
+        }
+      }
+    }
+  }
+  std::printf("[ polygon ] long motions: %d proven free, %d refused; of %d the reference proves clear by 1 mm, the "
+              "core proves %d free\n",
+              proven, refused, clear_by_a_mm, clear_proven);
+  if (prm.cases >= 40) {
+    EXPECT_GT(proven, 0);
+    EXPECT_GT(refused, 0);
+    EXPECT_EQ(clear_proven, clear_by_a_mm);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

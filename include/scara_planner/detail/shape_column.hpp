@@ -25,6 +25,7 @@
 #include <cstddef>
 
 #include "scara_planner/detail/cspace_column.hpp"
+#include "scara_planner/detail/trig.hpp"
 #include "scara_planner/grid.hpp"
 #include "scara_planner/polygon.hpp"
 #include "scara_planner/shape.hpp"
@@ -77,6 +78,13 @@ struct BasicEvents {
 };
 using Events = BasicEvents<16 * static_cast<int>(kMaxPolygonVertices) + 8>;
 using FewEvents = BasicEvents<16>;
+
+/// The unit vector at angle a.
+inline Point2 unitAt(double a) {
+  double s, c;
+  sinCos(a, &s, &c);
+  return Point2(c, s);
+}
 
 /// Angles about c of the points of the closed segment [p, q] at distance r from c.
 template <typename Ev>
@@ -162,7 +170,9 @@ inline int tipInverse(double l1, double l2, const Point2& p, double* q1, double*
   for (int k = 0; k < 2; ++k) {
     const double s = k == 0 ? a : -a;
     q2[k] = s;
-    q1[k] = phi - std::atan2(l2 * std::sin(s), l1 + l2 * std::cos(s));
+    double sn, cs;
+    sinCos(s, &sn, &cs);
+    q1[k] = phi - std::atan2(l2 * sn, l1 + l2 * cs);
   }
   return 2;
 }
@@ -199,13 +209,13 @@ inline bool properlyCross(const Point2& p0, const Point2& p1, const Point2& q0, 
 /// Everything about one polygon or fence that does not depend on the column, for the links'
 /// inflations of one robot and clearance. A link whose reference end (the base for the upper
 /// arm, the elbow for the forearm) is clear of the inflated region collides exactly when it
-/// meets a vertex's disc of radius delta or properly crosses one of the edges moved out or in
-/// by delta (for delta = 0, the edge itself): entering the region means entering some edge's
-/// band, through one of its long sides or one of its end discs. So each fixed-q1 set is a
+/// meets a vertex's disc of radius delta or properly crosses one of the edges moved by delta
+/// towards the free side (outwards for an obstacle, inwards for a fence; for delta = 0, the
+/// edge itself): those and the discs bound the inflated region. So each fixed-q1 set is a
 /// union of closed-form arcs.
 template <std::size_t V>
 struct PolygonGeometry {
-  static constexpr int kMaxSides = 2 * static_cast<int>(V);
+  static constexpr int kMaxSides = static_cast<int>(V);
   static constexpr int kMaxCandidates = 16 * static_cast<int>(V);
   struct Side {
     Point2 a, b;
@@ -215,22 +225,27 @@ struct PolygonGeometry {
   bool keep_in = false;
   double l1 = 0.0, l2 = 0.0;
   double delta[2] = {0.0, 0.0};  ///< inflation of each link (radius + clearance + tolerance)
-  Side side[2][kMaxSides];       ///< each edge moved out and in by the link's inflation
+  Side side[2][kMaxSides];       ///< each edge moved towards the free side by the link's inflation
   int n_side[2] = {0, 0};
   bool base_hits = false;  ///< the base itself is within the upper arm's inflation of the region
   AngleSet upper;  ///< q1 where the upper arm collides
   AngleSet elbow;  ///< q1 where the elbow is within the forearm's inflation of the region
   int n_candidates = 0;
-  double cand_q1[kMaxCandidates];  ///< stationary configurations (see the file comment)
-  double cand_q2[kMaxCandidates];
+  struct Candidate {
+    double q1, q2;
+  };
+  Candidate cand[kMaxCandidates];  ///< stationary configurations (see the file comment), q1 in
+                                   ///< [0, 2 pi) ascending
+  Point2 centre = Point2::Zero();  ///< a circle holding every vertex (not for a fence)
+  double reach = 0.0;              ///< its radius
 
   /// Exact test of the forearm with the elbow at e, direction phi.
   bool forearmHits(const Point2& e, double phi) const {
-    const Point2 t = e + l2 * Point2(std::cos(phi), std::sin(phi));
+    const Point2 t = e + l2 * unitAt(phi);
     return polygon::segmentCollides(v, static_cast<std::size_t>(n), keep_in, e, t, delta[1]);
   }
   bool elbowHits(double q1) const {
-    const Point2 e = l1 * Point2(std::cos(q1), std::sin(q1));
+    const Point2 e = l1 * unitAt(q1);
     return polygon::pointCollides(v, static_cast<std::size_t>(n), keep_in, e, delta[1]);
   }
 
@@ -238,9 +253,11 @@ struct PolygonGeometry {
   /// and pivoting at `pivot` (clear of the region), collides.
   template <typename F>
   void linkArcs(const Point2& pivot, double length, int k, F&& f) const {
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && delta[k] > 0.0; ++i) {
       const Point2 w = v[i] - pivot;
-      const Arc arc = sweptSegmentArc(w.norm(), std::atan2(w.y(), w.x()), length, delta[k]);
+      const double d = w.norm();
+      if (d - length >= delta[k]) continue;  // out of reach: no arc (as sweptSegmentArc says)
+      const Arc arc = sweptSegmentArc(d, d < delta[k] ? 0.0 : std::atan2(w.y(), w.x()), length, delta[k]);
       if (!arc.empty()) f(arc);
     }
     for (int i = 0; i < n_side[k]; ++i) {
@@ -255,7 +272,7 @@ struct PolygonGeometry {
   /// segment passes over the other.
   bool rigidHits(double q2, double a, double b) const {
     const Point2 e0(l1, 0.0);
-    const Point2 t0 = e0 + l2 * Point2(std::cos(q2), std::sin(q2));
+    const Point2 t0 = e0 + l2 * unitAt(q2);
     for (int i = 0; i < n; ++i) {
       if (!(delta[1] > 0.0)) break;
       const double d = v[i].norm(), ang = std::atan2(v[i].y(), v[i].x());
@@ -286,7 +303,8 @@ struct PolygonGeometry {
       std::sort(cut + 1, cut + m - 1);
       for (int j = 0; j + 1 < m; ++j) {
         const double t = (j + 1 < m && cut[j + 1] > cut[j]) ? 0.5 * (cut[j] + cut[j + 1]) : cut[j];
-        const double c = std::cos(t), s = std::sin(t);
+        double c, s;
+        sinCos(t, &s, &c);
         const Point2 e(c * e0.x() - s * e0.y(), s * e0.x() + c * e0.y());
         const Point2 tip(c * t0.x() - s * t0.y(), s * t0.x() + c * t0.y());
         if (properlyCross(e, tip, p, q)) return true;
@@ -307,6 +325,9 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   g->keep_in = s.keepIn();
   g->l1 = robot.link_length[0];
   g->l2 = robot.link_length[1];
+  const CircleObstacle bound = polygon::boundingCircle(s.vertices.data(), s.vertex_count);
+  g->centre = Point2(bound.x, bound.y);
+  g->reach = bound.radius;
   const double orient = polygon::doubleArea(s.vertices.data(), s.vertex_count) > 0.0 ? 1.0 : -1.0;
   for (int k = 0; k < 2; ++k) {
     g->delta[k] = robot.link_radius[k] + clearance + tolerance;
@@ -317,8 +338,11 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       const Point2 d = (b - a).normalized();
       const Point2 out = orient * Point2(d.y(), -d.x());  // outward normal
       if (g->delta[k] > 0.0) {
-        g->side[k][g->n_side[k]++] = {a + g->delta[k] * out, b + g->delta[k] * out};
-        g->side[k][g->n_side[k]++] = {a - g->delta[k] * out, b - g->delta[k] * out};
+        // Only the offset towards the free side bounds the inflated region (with the vertex
+        // discs): outwards for an obstacle, inwards for a fence. A segment from a clear pivot
+        // meets the region only by crossing that boundary; the other offset lies inside it.
+        const Point2 shift = (g->keep_in ? -g->delta[k] : g->delta[k]) * out;
+        g->side[k][g->n_side[k]++] = {a + shift, b + shift};
       } else {
         g->side[k][g->n_side[k]++] = {a, b};
       }
@@ -371,8 +395,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   g->n_candidates = 0;
   auto add = [&](double q1, double q2) {
     if (g->n_candidates < PolygonGeometry<V>::kMaxCandidates && isFinite(q1) && isFinite(q2)) {
-      g->cand_q1[g->n_candidates] = q1;
-      g->cand_q2[g->n_candidates] = q2;
+      g->cand[g->n_candidates] = {wrapTwoPi(q1), q2};
       ++g->n_candidates;
     }
   };
@@ -417,6 +440,9 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       }
     }
   }
+  // Sorted by q1 (wrapped into [0, 2 pi) as added), so that a column finds its own by binary search.
+  using Candidate = typename PolygonGeometry<V>::Candidate;
+  std::sort(g->cand, g->cand + g->n_candidates, [](const Candidate& x, const Candidate& y) { return x.q1 < y.q1; });
 }
 
 /// Blocked q2 set of one polygon, column by column (ascending visits reuse the edge sets).
@@ -457,17 +483,34 @@ class PolygonRasterizer {
     const JointRange r2{grid_.lower(1), grid_.upper(1)};
     double cuts[PolygonGeometry<V>::kMaxCandidates * 3 + 2];
     int m = 0;
-    for (int i = 0; i < g_.n_candidates; ++i) {
-      const double q1 = a + wrapTwoPi(g_.cand_q1[i] - a);
-      if (q1 > b) continue;
-      const double q2 = g_.cand_q2[i];
-      for (int k = -1; k <= 1; ++k) {
-        const double y = r2.lower + wrapTwoPi(q2 - r2.lower) + k * kTwoPi;
-        if (y > r2.lower && y < r2.upper) cuts[m++] = y;
+    // The candidates with q1 in [a, b] (mod 2 pi), found in the sorted list with a margin
+    // that can only add cuts: a cut splits a gap, whose parts are each decided exactly.
+    using Candidate = typename PolygonGeometry<V>::Candidate;
+    const Candidate* cs = g_.cand;
+    const int nc = g_.n_candidates;
+    auto addCuts = [&](double lo, double hi) {
+      const Candidate* first =
+          std::lower_bound(cs, cs + nc, lo, [](const Candidate& c, double x) { return c.q1 < x; });
+      for (int i = static_cast<int>(first - cs); i < nc && cs[i].q1 <= hi; ++i) {
+        const double q2 = cs[i].q2;
+        for (int k = -1; k <= 1; ++k) {
+          const double y = r2.lower + wrapTwoPi(q2 - r2.lower) + k * kTwoPi;
+          if (y > r2.lower && y < r2.upper) cuts[m++] = y;
+        }
       }
+    };
+    constexpr double kCandidateMargin = 1e-9;
+    const double lo = wrapTwoPi(a) - kCandidateMargin, hi = lo + (b - a) + 2.0 * kCandidateMargin;
+    if (b - a + 2.0 * kCandidateMargin >= kTwoPi) {
+      addCuts(-1.0, kTwoPi + 1.0);
+    } else {
+      addCuts(lo, hi);
+      if (lo < 0.0) addCuts(lo + kTwoPi, kTwoPi + 1.0);
+      if (hi >= kTwoPi) addCuts(-1.0, hi - kTwoPi);
     }
     std::sort(cuts, cuts + m);
     Spans found;
+    const Point2 mid_elbow = g_.l1 * unitAt(0.5 * (a + b));
     double g0 = r2.lower;
     int c = 0;
     const int spans_before = out->n;
@@ -478,7 +521,7 @@ class PolygonRasterizer {
         while (c < m && cuts[c] <= g0) ++c;
         while (true) {
           const double w = (c < m && cuts[c] < g1) ? cuts[c] : g1;
-          if (w > u && !provenFree(0.5 * (u + w), a, b) && g_.rigidHits(0.5 * (u + w), a, b))
+          if (w > u && !provenFree(mid_elbow, 0.5 * (u + w), a, b) && g_.rigidHits(0.5 * (u + w), a, b))
             found.add(u == r2.lower ? u - 1.0 : u, w == r2.upper ? w + 1.0 : w);
           if (w >= g1) break;
           u = w;
@@ -495,12 +538,15 @@ class PolygonRasterizer {
   /// the whole arm by h about the base moves no forearm point by more than (L1 + L2) h, so a
   /// margin above that at the column's middle settles it (one distance instead of the exact
   /// rigid test, for the gaps away from the obstacle).
-  bool provenFree(double q2, double a, double b) const {
+  /// e: the elbow at the column's middle. Away from a polygon the distance to its bounding
+  /// circle settles it first (a lower bound on the distance to the polygon).
+  bool provenFree(const Point2& e, double q2, double a, double b) const {
     const double qm = 0.5 * (a + b);
-    const Point2 e = g_.l1 * Point2(std::cos(qm), std::sin(qm));
-    const Point2 t = e + g_.l2 * Point2(std::cos(qm + q2), std::sin(qm + q2));
-    const double d = polygon::segmentSignedDistance(g_.v, static_cast<std::size_t>(g_.n), g_.keep_in, e, t);
-    return d - g_.delta[1] > (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+    const Point2 t = e + g_.l2 * unitAt(qm + q2);
+    const double need = g_.delta[1] + (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+    if (!g_.keep_in && pointSegmentDistance(g_.centre, e, t) - g_.reach > need * (1.0 + 1e-9) + 1e-12)
+      return true;
+    return polygon::segmentClearBy(g_.v, static_cast<std::size_t>(g_.n), g_.keep_in, e, t, need);
   }
 
   /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
@@ -514,7 +560,7 @@ class PolygonRasterizer {
   void edgeSet(double q1, EdgeSet* out) const {
     out->n = 0;
     out->all = false;
-    const Point2 e = g_.l1 * Point2(std::cos(q1), std::sin(q1));
+    const Point2 e = g_.l1 * unitAt(q1);
     g_.linkArcs(e, g_.l2, 1, [&](const Arc& arc) {
       if (arc.full()) out->all = true;
       else if (out->n < EdgeSet::kCapacity) out->arc[out->n++] = arc;
