@@ -9,7 +9,9 @@
 //
 // Each repetition sets the obstacles, plans (the first search after new obstacles also
 // rasterises the C-space columns it needs), runs the trajectory layer and samples, then
-// searches again on the same obstacles (what every later plan against them costs).
+// searches again on the same obstacles (what every later plan against them costs). Then the
+// node's way (src/ros/planner_ros.cpp): the new set filled and prepared in a map of its own,
+// swapped in, and the whole plan after it.
 // --clearance also times minimumClearance over every piece of the path once (the node's
 // replanning check falls back to it for a piece whose certificate no longer holds).
 //
@@ -141,6 +143,51 @@ int main(int argc, char** argv) {
     t_again.push_back(ms(t6, t7));
     t_again_whole.push_back(ms(t6, t7) + ms(t2, t4));
   }
+  // The node's way of taking a new set (src/ros/planner_ros.cpp): a map of its own, filled and
+  // prepared (every column rasterised, the broad phase built) while plans go on, then swapped
+  // in; the plan after it rasterises nothing.
+  // The whole plan as the node runs it (grid search, trajectory layer, sampling every 4 ms):
+  // the first status that is not kOk, or kOk.
+  auto wholePlan = [&] {
+    const sp::Status b = planner.plan(start, goal, &path);
+    if (b != sp::Status::kOk) return b;
+    smoothed = sp::SmoothedPath();
+    sp::smoothPath(planner.obstacleMap(), path.waypoints, limits, &smoothed, sp::StopPredicate{}, sp::steadyClock());
+    if (smoothed.status != sp::Status::kOk) return smoothed.status;
+    sp::Buffer<sp::TrajectoryState, 0> states;
+    return sp::sampleTrajectory(smoothed.trajectory, 0.004, &states);
+  };
+  std::vector<double> t_update, t_swap, t_after;
+  for (int i = 0; i <= reps; ++i) {
+    sp::Planner<>::Map staged;
+    const auto& live = planner.obstacleMap();
+    const auto t0 = Clock::now();
+    if (staged.configure(live.robot(), live.grid(), live.options()) != sp::Status::kOk) return 1;
+    staged.setDeferred(true);
+    if (staged.assign(obstacles.data(), obstacles.size()) != sp::Status::kOk) return 1;
+    staged.prepare();
+    const auto t1 = Clock::now();
+    if (planner.swapObstacleMap(staged) != sp::Status::kOk) return 1;
+    const auto t2 = Clock::now();
+    const sp::Status b = wholePlan();
+    const auto t3 = Clock::now();
+    if (b != sp::Status::kOk) {
+      std::fprintf(stderr, "many_obstacles: plan after the swap failed (%s)\n", sp::toKey(b));
+      return 1;
+    }
+    if (i == 0) continue;
+    t_update.push_back(ms(t0, t1));
+    t_swap.push_back(ms(t1, t2));
+    t_after.push_back(ms(t2, t3));
+  }
+  // Plans alone, one after another on the same obstacles (what a client asking again and again
+  // sees once the caches hold the map): the least of 200.
+  std::vector<double> t_row;
+  for (int i = 0; i < 200; ++i) {
+    const auto t0 = Clock::now();
+    if (wholePlan() != sp::Status::kOk) return 1;
+    t_row.push_back(ms(t0, Clock::now()));
+  }
   double clearance_ms = -1.0, lowest = 1e300;
   if (with_clearance) {
     const auto checker = sp::makeCollisionChecker(planner.obstacleMap());
@@ -150,10 +197,10 @@ int main(int argc, char** argv) {
       lowest = std::min(lowest, sp::minimumClearance(checker, PieceCurve{&bp[k]}).lower_bound);
     clearance_ms = ms(t0, Clock::now());
   }
-  std::printf("many_obstacles %s: %zu circles (seed %llu) @ %g deg; %zu grid cells on the path, %zu path pieces, "
-              "%zu checks in shortening, %.4f s, %zu samples\n",
-              which.c_str(), obstacles.size(), seed, step, path.cell_ids.size(), smoothed.trajectory.path().size(),
-              smoothed.shortcut_stats.checks, smoothed.trajectory.duration(), samples);
+  std::printf("many_obstacles %s: %zu circles (seed %llu, %zu covered by others) @ %g deg; %zu grid cells on the path, "
+              "%zu path pieces, %zu checks in shortening, %.4f s, %zu samples\n",
+              which.c_str(), obstacles.size(), seed, planner.obstacleMap().coveredCount(), step, path.cell_ids.size(),
+              smoothed.trajectory.path().size(), smoothed.shortcut_stats.checks, smoothed.trajectory.duration(), samples);
   std::printf("%-38s %10s %10s\n", "phase", "min ms", "median ms");
   const char* names[] = {"setObstacles",
                          "plan (grid search, rasterising)",
@@ -164,9 +211,15 @@ int main(int argc, char** argv) {
                          "whole plan, first after new obstacles",
                          "plan again, same obstacles",
                          "whole plan again, same obstacles",
-                         "replan check: pieceFree, all"};
-  const std::vector<double>* v[] = {&t_obs, &t_search, &t_shorten, &t_blend, &t_time, &t_sample, &t_whole, &t_again, &t_again_whole, &t_piecefree};
-  for (int k = 0; k < 10; ++k) std::printf("%-38s %10.4f %10.4f\n", names[k], least(*v[k]), median(*v[k]));
+                         "replan check: pieceFree, all",
+                         "new set apart: assign + prepare",
+                         "swapObstacleMap",
+                         "whole plan after the swap",
+                         "whole plan, 200 in a row"};
+  const std::vector<double>* v[] = {&t_obs,   &t_search,      &t_shorten,   &t_blend,  &t_time,  &t_sample, &t_whole,
+                                    &t_again, &t_again_whole, &t_piecefree, &t_update, &t_swap,  &t_after,
+                                    &t_row};
+  for (int k = 0; k < 14; ++k) std::printf("%-38s %10.4f %10.4f\n", names[k], least(*v[k]), median(*v[k]));
   if (with_clearance)
     std::printf("%-38s %10.4f (once; lower bound %.6f m)\n", "minimumClearance, all pieces", clearance_ms, lowest);
   return 0;

@@ -16,6 +16,7 @@
 #include "scara_planner/cell_mode.hpp"
 #include "scara_planner/collision.hpp"
 #include "scara_planner/detail/bounding_tree.hpp"
+#include "scara_planner/detail/circle_cover.hpp"
 #include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"
 #include "scara_planner/detail/shape_column.hpp"
@@ -164,6 +165,12 @@ class ObstacleMap {
     if (!configured_) return Status::kNotConfigured;
     if (id >= slots_.size() || !slots_[id].active) return Status::kInvalidArgument;
     Slot& gone = slots_[id];
+    if (gone.covered) {
+      gone.covered = false;
+      --covered_count_;
+    } else if (covered_count_ != 0 && gone.shape.kind == ShapeKind::kCircle) {
+      uncoverAround(gone);  // only circles cover
+    }
     gone.active = false;
     tree_valid_ = false;
     ++revision_;
@@ -180,7 +187,7 @@ class ObstacleMap {
       clearColumns(cr.first, cr.last);
       // Re-rasterise every other circle over the part of its footprint that was cleared.
       for (const Slot& other : slots_) {
-        if (!other.active) continue;
+        if (!other.active || other.covered) continue;
         for (int k = 0; k < other.n_ranges; ++k) {
           const int first = std::max(cr.first, other.ranges[k].first);
           const int last = std::min(cr.last, other.ranges[k].last);
@@ -217,16 +224,34 @@ class ObstacleMap {
   [[nodiscard]] Status assign(const T* circles, std::size_t n, std::size_t* bad_index = nullptr) {
     if (!configured_) return Status::kNotConfigured;
     clear();
+    if (n <= kMaxObstacles) (void)slots_.reserve(n);  // one allocation (growable); a no-op if fixed
+    // Rasterised once all are in, after the cull (with deferral off too).
+    const bool deferred = deferred_;
+    deferred_ = true;
     for (std::size_t i = 0; i < n; ++i) {
       const Status s = add(circles[i]);
       if (s != Status::kOk) {
+        deferred_ = deferred;
         if (bad_index) *bad_index = i;
         clear();
         return s;
       }
     }
+    cullCoveredCircles();
+    deferred_ = deferred;
+    if (!deferred_) rasterizeAll();
     return Status::kOk;
   }
+
+  /// Circles that the last assign() found inside the union of other circles at least as tall
+  /// (a dense set, such as a depth sensor's, has many). They stay obstacles (obstacleCount(),
+  /// forEachObstacle(), their ids), but are never rasterised and the queries skip them: every
+  /// cell, motion check and distance is the same with or without them. The growable map culls
+  /// sets of at least kCullThreshold circles that can block something; a fixed-size map never
+  /// culls. Removing or moving a circle first restores those it may have helped to cover.
+  std::size_t coveredCount() const { return covered_count_; }
+  /// The fewest circles in reach for assign() to look for covered ones.
+  static constexpr std::size_t kCullThreshold = 64;
 
   /// Removes every circle; the map stays configured, every cell free.
   void clear() {
@@ -234,6 +259,7 @@ class ObstacleMap {
     free_slots_.clear();
     tree_valid_ = false;
     active_count_ = 0;
+    covered_count_ = 0;
     ++revision_;
     clearBitmaps();
   }
@@ -355,7 +381,7 @@ class ObstacleMap {
       }
       takePending(a, b);
       for (const Slot& s : slots_) {
-        if (!s.active) continue;
+        if (!s.active || s.covered) continue;
         for (int k = 0; k < s.n_ranges; ++k) {
           const int lo = std::max(a, s.ranges[k].first), hi = std::min(b, s.ranges[k].last);
           if (lo <= hi) rasterizeColumns(s, lo, hi);
@@ -374,6 +400,49 @@ class ObstacleMap {
     if (pending_count_ != 0) rasterize(0, grid_.cols() - 1);
   }
 
+  /// Does now every piece of work the queries would otherwise do on first use: rasterises
+  /// every pending column and builds the broad phase. Until the obstacles change next, every
+  /// const member then only reads, so the map (or a Planner holding it, through const
+  /// queries and plan() with deferral) may be read from several threads at once, and the
+  /// next plan() rasterises nothing.
+  void prepare() {
+    rasterizeAll();  // leaves no column pending, so none to fence either
+    if constexpr (MaxObstacles == 0 || MaxObstacles > kTreeThreshold) {
+      if (active_count_ > kTreeThreshold) {
+        if (!tree_valid_) buildTree();
+        if (!far_tree_valid_) buildFarTree();
+      }
+    }
+  }
+
+  /// True when `other` was configured with the same robot, grid and C-space options (bit for
+  /// bit), so that its cells and queries mean what this map's mean.
+  bool sameConfiguration(const ObstacleMap& other) const {
+    auto range = [](const JointRange& a, const JointRange& b) { return a.lower == b.lower && a.upper == b.upper; };
+    const Robot &a = robot_, &b = other.robot_;
+    if (!configured_ || !other.configured_ || a.link_length != b.link_length || a.link_radius != b.link_radius ||
+        !range(a.limits[0], b.limits[0]) || !range(a.limits[1], b.limits[1]))
+      return false;
+    for (int j = 0; j < 2; ++j)
+      if (grid_.lower(j) != other.grid_.lower(j) || grid_.step(j) != other.grid_.step(j)) return false;
+    return grid_.cols() == other.grid_.cols() && grid_.rows() == other.grid_.rows() &&
+           options_.mode == other.options_.mode && options_.clearance == other.options_.clearance &&
+           options_.tolerance == other.options_.tolerance &&
+           options_.link_underside_z == other.options_.link_underside_z;
+  }
+
+  /// Exchanges the whole contents (obstacles, cells, settings) with `other`, in O(1) for the
+  /// growable map. Both revisions become larger than either was, so state derived from
+  /// either map before (a search's copies, see revision()) is never taken for current.
+  void swap(ObstacleMap& other) {
+    const std::uint64_t r = (revision_ > other.revision_ ? revision_ : other.revision_) + 1;
+    ObstacleMap held(std::move(other));
+    other = std::move(*this);
+    *this = std::move(held);
+    revision_ = r;
+    other.revision_ = r;
+  }
+
   /// Exact: does configuration q collide with any obstacle (using the options' clearance)?
   bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
 
@@ -389,7 +458,8 @@ class ObstacleMap {
                 [&](const Slot& s) {
                   if (s.n_ranges > 0) m = std::min(m, configurationMargin(robot_, pose, s.shape, c));
                   return true;
-                });
+                },
+                /*far=*/false);  // obstacles that block nothing do not count here
     return m;
   }
 
@@ -414,7 +484,7 @@ class ObstacleMap {
                   free = scara_planner::motionFree(robot_, s.shape, clearance, a, b, tol);
                   return free;
                 },
-                !own);
+                !own, clearance);
     return free;
   }
 
@@ -448,13 +518,23 @@ class ObstacleMap {
   void columnRuns(const CircleObstacle& c, int col, unsigned links, F&& f) const {
     columnRuns(ShapeType::makeCircle(c), col, links, static_cast<F&&>(f));
   }
+  /// The blocked row runs of one obstacle over columns [first_col, last_col] (clamped to the
+  /// grid), as f(col, first_row, last_row), columns ascending: columnRuns() of each column with
+  /// the obstacle's geometry computed once. For attribution (pictures); does not touch the map.
+  template <typename F>
+  void obstacleRuns(const ShapeType& shape, int first_col, int last_col, unsigned links, F&& f) const {
+    if (!blocksLinks(shape)) return;
+    first_col = first_col > 0 ? first_col : 0;
+    last_col = last_col < grid_.cols() - 1 ? last_col : grid_.cols() - 1;
+    if (first_col > last_col) return;
+    const detail::CircleGeometry g =
+        detail::makeCircleGeometry(robot_, boundingCircle(shape), options_.clearance, options_.tolerance);
+    shapeRuns(shape, &g, first_col, last_col, links, f);
+  }
   /// The same for any shape.
   template <typename F>
   void columnRuns(const ShapeType& shape, int col, unsigned links, F&& f) const {
-    if (!blocksLinks(shape)) return;
-    const detail::CircleGeometry g =
-        detail::makeCircleGeometry(robot_, boundingCircle(shape), options_.clearance, options_.tolerance);
-    shapeRuns(shape, &g, col, col, links, [&](int, int first, int last) { f(first, last); });
+    obstacleRuns(shape, col, col, links, [&](int, int first, int last) { f(first, last); });
   }
 
  private:
@@ -468,6 +548,9 @@ class ObstacleMap {
     ColumnRange ranges[3];
     int n_ranges = 0;
     bool active = false;
+    /// Inside the union of other circles (assign()'s cull): never rasterised, not in the
+    /// broad phase; every cell and query is the same without it.
+    bool covered = false;
   };
 
   static constexpr std::size_t kTreeThreshold = detail::kBroadPhaseThreshold;
@@ -477,7 +560,8 @@ class ObstacleMap {
   /// unbounded shapes are always visited; obstacles that can block nothing (an empty
   /// footprint: out of reach, or under the links) only when `far` is true.
   template <typename Descend, typename Visit>
-  void forEachNear(Descend&& descend, Visit&& visit, bool far = true) const {
+  void forEachNear(Descend&& descend, Visit&& visit, bool far = true,
+                   double far_clearance = std::numeric_limits<double>::infinity()) const {
     if (MaxObstacles != 0 && MaxObstacles <= kTreeThreshold) {  // never enough for the tree
       for (const Slot& s : slots_)
         if (s.active && !visit(s)) return;
@@ -495,7 +579,10 @@ class ObstacleMap {
       bool go = true;
       auto leaf = [&](std::uint32_t id) { return go = visit(slots_[id]); };
       detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, leaf);
-      if (far && go) detail::visitBoundingTree(far_nodes_.data(), far_size_, far_.data(), descend, leaf);
+      if (far && go && far_count_ != 0 && farMayMatter(far_clearance)) {
+        if (!far_tree_valid_) buildFarTree();
+        detail::visitBoundingTree(far_nodes_.data(), far_size_, far_.data(), descend, leaf);
+      }
     }
   }
 
@@ -505,7 +592,7 @@ class ObstacleMap {
     bool ok = bounds_.resize(slots_.size()) && tree_items_.resize(slots_.size()) && far_.resize(slots_.size());
     std::size_t n = 0, n_far = 0;
     for (std::size_t i = 0; ok && i < slots_.size(); ++i) {
-      if (!slots_[i].active) continue;
+      if (!slots_[i].active || slots_[i].covered) continue;
       bool bounded = true;
       bounds_[i] = boundingCircle(slots_[i].shape, &bounded);
       if (!bounded) ok = unbounded_.pushBack(static_cast<std::uint32_t>(i));
@@ -515,8 +602,29 @@ class ObstacleMap {
     if (ok) ok = tree_nodes_.resize(2 * n + 1) && far_nodes_.resize(2 * n_far + 1);
     SCARA_PLANNER_ASSERT(ok);  // every buffer holds at least as many entries as slots_
     tree_size_ = detail::buildBoundingTree(bounds_.data(), tree_items_.data(), n, tree_nodes_.data());
-    far_size_ = detail::buildBoundingTree(bounds_.data(), far_.data(), n_far, far_nodes_.data());
+    // The far obstacles' own hierarchy waits for a query that needs it (buildFarTree()); the
+    // nearest point of any of them that can meet a link tells which queries may.
+    far_count_ = n_far;
+    far_tree_valid_ = false;
+    far_gap_ = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n_far; ++k) {
+      const CircleObstacle& b = bounds_[far_[k]];
+      if (blocksLinks(slots_[far_[k]].shape)) far_gap_ = std::min(far_gap_, std::hypot(b.x, b.y) - b.radius);
+    }
     tree_valid_ = true;
+  }
+  void buildFarTree() const {
+    far_size_ = detail::buildBoundingTree(bounds_.data(), far_.data(), far_count_, far_nodes_.data());
+    far_tree_valid_ = true;
+  }
+  /// May a query keeping `clearance` metres (the options' or more) from obstacles that meet
+  /// the links find one of the far ones nearer? Not when every arm point (within L1 + L2 of
+  /// the base on the axes) plus the link's radius and the clearance stays short of the
+  /// nearest far obstacle.
+  bool farMayMatter(double clearance) const {
+    const double reach = robot_.link_length[0] + robot_.link_length[1] +
+                         std::max(robot_.link_radius[0], robot_.link_radius[1]) + clearance;
+    return !(far_gap_ > reach * (1.0 + 1e-9) + 1e-9);
   }
 
   static bool testColumn(const Buffer<std::uint64_t, kColumnWords>& set, int col) {
@@ -558,6 +666,7 @@ class ObstacleMap {
   void place(std::size_t slot, const ShapeType& c) {
     Slot& sl = slots_[slot];
     sl.shape = c;
+    sl.covered = false;
     sl.geometry = detail::makeCircleGeometry(robot_, boundingCircle(c), options_.clearance, options_.tolerance);
     sl.active = true;
     tree_valid_ = false;
@@ -611,6 +720,45 @@ class ObstacleMap {
     }
     unfenced_count_ = 0;
     empty_ = false;
+  }
+
+  /// assign()'s cull (the growable map only): marks the circles in reach that lie inside the
+  /// union of other circles at least as tall (detail/circle_cover.hpp).
+  void cullCoveredCircles() {
+    if constexpr (MaxObstacles == 0) {
+      std::vector<std::uint32_t> ids;
+      std::vector<detail::CoverDisc> discs;
+      for (std::size_t i = 0; i < slots_.size(); ++i) {
+        const Slot& sl = slots_[i];
+        if (!sl.active || sl.shape.kind != ShapeKind::kCircle || sl.n_ranges == 0) continue;
+        ids.push_back(static_cast<std::uint32_t>(i));
+        discs.push_back(detail::CoverDisc{sl.shape.circle.x, sl.shape.circle.y, sl.shape.circle.radius, sl.shape.height});
+      }
+      if (ids.size() < kCullThreshold) return;
+      std::vector<char> culled(ids.size(), 0);
+      if (detail::cullCoveredDiscs(discs, &culled) == 0) return;
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (!culled[k]) continue;
+        slots_[ids[k]].covered = true;
+        ++covered_count_;
+      }
+      tree_valid_ = false;
+    }
+  }
+
+  /// Before `gone` (a circle that counts) leaves: every covered circle it meets counts again.
+  /// It lies inside the union of the circles that count, gone included, so the cells stay
+  /// right; the columns gone leaves are then rasterised with it. Covered circles gone does not
+  /// meet lie inside the union of the others.
+  void uncoverAround(const Slot& gone) {
+    const CircleObstacle& g = gone.shape.circle;
+    for (Slot& sl : slots_) {
+      if (!sl.active || !sl.covered) continue;
+      const CircleObstacle& c = sl.shape.circle;
+      if (!(std::hypot(c.x - g.x, c.y - g.y) <= (c.radius + g.radius) * (1.0 + 1e-9) + 1e-9)) continue;
+      sl.covered = false;
+      --covered_count_;
+    }
   }
 
   void computeFootprint(Slot* s) const {
@@ -813,6 +961,9 @@ class ObstacleMap {
   // slots), looked at only by queries with a larger clearance.
   mutable Buffer<detail::BoundingNode, kTreeNodes> far_nodes_;
   mutable std::size_t far_size_ = 0;
+  mutable std::size_t far_count_ = 0;  // far obstacles, in far_[0, far_count_)
+  mutable double far_gap_ = std::numeric_limits<double>::infinity();  // see farMayMatter()
+  mutable bool far_tree_valid_ = false;
   mutable bool tree_valid_ = false;
   Buffer<std::uint32_t, MaxObstacles> free_slots_;  // inactive slots, reused last-in first-out
   // One bit per column each. pending_: see setDeferred(); fenced_: pending and already blocked
@@ -822,6 +973,7 @@ class ObstacleMap {
   std::size_t pending_count_ = 0;
   mutable std::size_t unfenced_count_ = 0;
   std::size_t active_count_ = 0;
+  std::size_t covered_count_ = 0;  // active slots with covered set
   std::size_t columns_rasterized_ = 0;
   std::uint64_t revision_ = 0;
   bool layout_valid_ = false;  // the bitmaps are in grid_'s layout, clear but for dirty_ columns

@@ -181,6 +181,19 @@ class Planner {
   /// As obstacleMap() above, read-only.
   const Map& obstacleMap() const { return map_; }
 
+  /// Exchanges the obstacle map with `other`, which must have the same configuration
+  /// (ObstacleMap::sameConfiguration; make it with configure(robot(), grid(), options()) of
+  /// obstacleMap()): kInvalidArgument otherwise, and nothing changes. Lets a caller build and
+  /// prepare() a new obstacle set apart, while this planner goes on planning against the
+  /// current one, and then switch to it at once. The map keeps this planner's deferral setting.
+  [[nodiscard]] Status swapObstacleMap(Map& other) {
+    if (!configured_) return Status::kNotConfigured;
+    if (!map_.sameConfiguration(other)) return Status::kInvalidArgument;
+    map_.swap(other);
+    map_.setDeferred(config_.deferred_cspace);  // the planner's setting, whatever other's was
+    return Status::kOk;
+  }
+
   /// Replaces every obstacle (full C-space rebuild, or with deferral only the bookkeeping):
   /// circles, or shapes (BasicShape of any capacity: circles, polygons, boxes, a keep-in
   /// fence). See ObstacleMap::assign.

@@ -32,6 +32,8 @@ class Buffer {
     size_ = n;
     return true;
   }
+  /// Room for n elements without a failure later: true iff n <= Capacity.
+  [[nodiscard]] bool reserve(std::size_t n) const { return n <= Capacity; }
   /// Appends v; returns false (and leaves the buffer unchanged) when it is full.
   [[nodiscard]] bool pushBack(const T& v) {
     if (size_ >= Capacity) return false;
@@ -80,6 +82,12 @@ class Buffer<T, 0> {
     data_.resize(n);
     return true;
   }
+  /// Allocates room for n elements (std::vector::reserve); always true.
+  [[nodiscard]] bool reserve(std::size_t n) {
+    data_.reserve(n);
+    return true;
+  }
+
   /// Appends v (allocates as needed); always true.
   [[nodiscard]] bool pushBack(const T& v) {
     data_.push_back(v);

@@ -118,11 +118,32 @@ sp::Status shapesFromMessage(const scara_planner::CircleObstacles& msg, const Pl
   std::vector<sp::CircleObstacle> circles;
   const sp::Status s = circlesFromMessage(msg, to_base, max_count, &circles, error);
   if (s != sp::Status::kOk) return s;
-  std::vector<sp::Shape> shapes = shapesFromCircles(circles);
-  // circlesFromMessage validated every height.
-  for (std::size_t i = 0; i < shapes.size(); ++i) (void)heightFromMessage(msg.circles[i].height, "", &shapes[i].height, error);
-  out->swap(shapes);
+  // Into *out's own storage: a caller that keeps the vector between messages allocates (and
+  // faults in) its megabytes once, not per message.
+  out->clear();
+  out->reserve(circles.size());
+  for (std::size_t i = 0; i < circles.size(); ++i) {
+    out->push_back(sp::Shape::makeCircle(circles[i]));
+    // circlesFromMessage validated every height.
+    (void)heightFromMessage(msg.circles[i].height, "", &out->back().height, error);
+  }
   return sp::Status::kOk;
+}
+
+nav_msgs::OccupancyGrid cspaceGridFrame(const sp::GridGeometry& g, const CSpaceLayout& layout,
+                                        const std::string& frame_id, const ros::Time& stamp) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp = stamp;
+  msg.info.map_load_time = stamp;
+  msg.info.resolution = static_cast<float>(layout.cellSize(g));
+  msg.info.width = static_cast<std::uint32_t>(g.cols());
+  msg.info.height = static_cast<std::uint32_t>(g.rows());
+  msg.info.origin.position.x = layout.origin[0];
+  msg.info.origin.position.y = layout.origin[1];
+  msg.info.origin.orientation.w = 1.0;
+  msg.data.assign(g.cellCount(), 0);
+  return msg;
 }
 
 std::vector<sp::Shape> shapesFromCircles(const std::vector<sp::CircleObstacle>& circles) {

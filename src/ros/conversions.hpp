@@ -111,6 +111,19 @@ struct CSpaceLayout {
 /// Occupancy value of a cell on the path (free cells are 0, blocked cells 100).
 constexpr std::int8_t kPathCellValue = 50;
 
+/// An empty OccupancyGrid (every cell 0) laid out as the C-space grid g.
+nav_msgs::OccupancyGrid cspaceGridFrame(const sp::GridGeometry& g, const CSpaceLayout& layout,
+                                        const std::string& frame_id, const ros::Time& stamp);
+
+/// Sets every blocked cell of the map to 100 in a grid laid out by cspaceGridFrame().
+template <typename Map>
+void markBlocked(const Map& map, nav_msgs::OccupancyGrid* msg) {
+  const sp::GridGeometry& g = map.grid();
+  for (int col = 0; col < g.cols(); ++col)
+    for (int row = 0; row < g.rows(); ++row)
+      if (map.blocked(sp::Cell{col, row})) msg->data[static_cast<std::size_t>(row) * g.cols() + col] = 100;
+}
+
 /// The C-space as an OccupancyGrid: cell (col, row) of the grid is map cell x = col, y = row,
 /// 100 where blocked, kPathCellValue on the given path, 0 elsewhere.
 template <typename Map>
@@ -118,24 +131,42 @@ nav_msgs::OccupancyGrid cspaceToOccupancyGrid(const Map& map, const std::vector<
                                               const CSpaceLayout& layout, const std::string& frame_id,
                                               const ros::Time& stamp) {
   const sp::GridGeometry& g = map.grid();
-  nav_msgs::OccupancyGrid msg;
-  msg.header.frame_id = frame_id;
-  msg.header.stamp = stamp;
-  msg.info.map_load_time = stamp;
-  msg.info.resolution = static_cast<float>(layout.cellSize(g));
-  msg.info.width = static_cast<std::uint32_t>(g.cols());
-  msg.info.height = static_cast<std::uint32_t>(g.rows());
-  msg.info.origin.position.x = layout.origin[0];
-  msg.info.origin.position.y = layout.origin[1];
-  msg.info.origin.orientation.w = 1.0;
-  msg.data.assign(g.cellCount(), 0);
-  for (int col = 0; col < g.cols(); ++col)
-    for (int row = 0; row < g.rows(); ++row)
-      if (map.blocked(sp::Cell{col, row})) msg.data[static_cast<std::size_t>(row) * g.cols() + col] = 100;
+  nav_msgs::OccupancyGrid msg = cspaceGridFrame(g, layout, frame_id, stamp);
+  markBlocked(map, &msg);
   for (std::uint32_t id : path) {
     sp::Cell c;
     if (g.cellOfId(id, &c)) msg.data[static_cast<std::size_t>(c.row) * g.cols() + c.col] = kPathCellValue;
   }
+  return msg;
+}
+
+/// Obstacle sets up to this size are coloured one obstacle at a time in cspaceByObstacle().
+constexpr std::size_t kMaxColouredObstacles = 256;
+
+/// The occupancy value of the cells of obstacle k (0-based, in the set's order) in
+/// cspaceByObstacle(): 1..98, neighbours far apart on RViz's costmap palette.
+inline std::int8_t obstacleCellValue(std::size_t k) { return static_cast<std::int8_t>(1 + (k * 37) % 98); }
+
+/// The C-space coloured by obstacle (topic cspace_obstacles): as cspaceToOccupancyGrid without
+/// the path, each blocked cell obstacleCellValue(k) of the first obstacle k that blocks it;
+/// 100 for a blocked cell of a set larger than kMaxColouredObstacles (not attributed).
+template <typename Map>
+nav_msgs::OccupancyGrid cspaceByObstacle(const Map& map, const CSpaceLayout& layout, const std::string& frame_id,
+                                         const ros::Time& stamp) {
+  const sp::GridGeometry& g = map.grid();
+  nav_msgs::OccupancyGrid msg = cspaceGridFrame(g, layout, frame_id, stamp);
+  markBlocked(map, &msg);
+  if (map.obstacleCount() > kMaxColouredObstacles) return msg;
+  std::size_t k = 0;
+  map.forEachObstacle([&](sp::ObstacleId, const typename Map::ShapeType& shape) {
+    const std::int8_t value = obstacleCellValue(k++);
+    map.obstacleRuns(shape, 0, g.cols() - 1, sp::kBothLinks, [&](int col, int first, int last) {
+      for (int row = first; row <= last; ++row) {
+        std::int8_t& v = msg.data[static_cast<std::size_t>(row) * g.cols() + col];
+        if (v == 100) v = value;  // blocked and not yet attributed
+      }
+    });
+  });
   return msg;
 }
 

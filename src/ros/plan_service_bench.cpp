@@ -1,7 +1,10 @@
 // Benchmark: round trip of the `plan` service on the reference case (MR-401-600, K1 and K2,
 // cell 1 -> cell 1600) from a C++ client over a persistent connection, dry_run so that nothing
 // is published; then the same with K1 and K2 made of 10 000 circles of radius 5 mm
-// (bench/many_circles.hpp). Prints median/min/max in milliseconds, and the node's own
+// (bench/many_circles.hpp), three sets in turn: the time from publishing each to the first plan
+// on it, the plans answered meanwhile (against the previous set), and the round trip of later
+// plans.
+// Prints median/min/max in milliseconds, and the node's own
 // planning_time (search) and total_planning_time (whole plan); a benchmark, so the only
 // assertion is that every call succeeds. Run: rostest scara_planner plan_service_bench.test,
 // or against a running node: rosrun scara_planner scara_planner_plan_service_bench
@@ -16,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "many_circles.hpp"
@@ -98,27 +102,54 @@ TEST(PlanServiceBench, TenThousandCirclesRoundTrip) {
     m.radius = c.radius;
     obstacles.circles.push_back(m);
   }
-  pub.publish(obstacles);
+  // The same circles mirrored in y: a set of the same size that differs everywhere.
+  scara_planner::CircleObstacles mirrored = obstacles;
+  mirrored.header.stamp = ros::Time(4244, 0);
+  for (auto& c : mirrored.circles) c.y = -c.y;
   ros::ServiceClient client = nh.serviceClient<scara_planner::Plan>("plan", /*persistent=*/true);
   scara_planner::Plan srv;
   srv.request.start = {-117 * kDeg, -117 * kDeg};
   srv.request.goal = {117 * kDeg, 117 * kDeg};
   srv.request.dry_run = true;
-  std::vector<double> first;
-  for (int i = 0; i < 500; ++i) {  // until the node has the obstacles; the first plan on them is timed
-    const auto t0 = std::chrono::steady_clock::now();
+  // The node's connection to this new publisher first, so that its setup is not timed.
+  for (int i = 0; i < 500 && pub.getNumSubscribers() == 0; ++i) ros::WallDuration(0.01).sleep();
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+  // Three new sets in turn (K1 and K2 of circles, mirrored, and again): plans go on while the
+  // node takes each (against the previous set, as their obstacles_header says); the first
+  // plan on the new set is timed apart. The first update also allocates the node's buffers.
+  const char* names[] = {"first set", "second set", "third set"};
+  for (int update = 0; update < 3; ++update) {
+    scara_planner::CircleObstacles& msg = update == 1 ? mirrored : obstacles;
+    msg.header.stamp.nsec = static_cast<std::uint32_t>(update);
     ASSERT_TRUE(client.call(srv));
-    if (srv.response.obstacles_header.stamp == obstacles.header.stamp) {
-      first.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      break;
+    const ros::Time previous = srv.response.obstacles_header.stamp;
+    const auto published = std::chrono::steady_clock::now();
+    pub.publish(msg);
+    std::vector<double> meanwhile;
+    double first = -1.0, taken = -1.0;
+    for (int i = 0; i < 20000; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ASSERT_TRUE(client.call(srv));
+      const auto t1 = std::chrono::steady_clock::now();
+      const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+      if (srv.response.obstacles_header.stamp == msg.header.stamp) {
+        first = ms;
+        taken = std::chrono::duration<double, std::milli>(t1 - published).count();
+        break;
+      }
+      ASSERT_EQ(srv.response.obstacles_header.stamp, previous);
+      meanwhile.push_back(ms);
+      ros::WallDuration(0.001).sleep();
     }
-    ros::WallDuration(0.01).sleep();
+    ASSERT_EQ(srv.response.obstacles_header.stamp, msg.header.stamp);
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    std::printf("plan_service_bench: 10 000 circles, %s: published -> first plan on them %.3f ms; that plan's "
+                "round trip %.3f ms (search %.3f ms, whole plan %.3f ms)\n",
+                names[update], taken, first, srv.response.planning_time * 1e3, srv.response.total_planning_time * 1e3);
+    if (!meanwhile.empty())
+      report((std::string("10 000 circles, ") + names[update] + ": round trip of the plans answered meanwhile").c_str(),
+             meanwhile);
   }
-  ASSERT_EQ(srv.response.obstacles_header.stamp, obstacles.header.stamp);
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  std::printf("plan_service_bench: 10 000 circles: first plan after the obstacles arrived %.3f ms (search %.3f ms, "
-              "whole plan %.3f ms)\n",
-              first.front(), srv.response.planning_time * 1e3, srv.response.total_planning_time * 1e3);
   std::vector<double> round_trip, planning, total;
   for (int i = 0; i < g_many_calls; ++i) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -108,6 +108,21 @@ class ShapeListChecker {
   const std::vector<sp::Shape>* shapes_;
 };
 
+/// Equal shapes, value for value.
+bool sameShape(const sp::Shape& a, const sp::Shape& b) {
+  if (a.kind != b.kind || a.height != b.height) return false;
+  if (a.kind == sp::ShapeKind::kCircle)
+    return a.circle.x == b.circle.x && a.circle.y == b.circle.y && a.circle.radius == b.circle.radius;
+  if (a.vertex_count != b.vertex_count) return false;
+  for (std::size_t i = 0; i < a.vertex_count; ++i)
+    if (a.vertices[i] != b.vertices[i]) return false;
+  return true;
+}
+
+/// An update that changes at most this many shapes of an equally long list moves them in the
+/// live map; a larger one builds a new map apart.
+constexpr std::size_t kIncrementalChanges = 8;
+
 /// A strict order of shapes by value, so that sets of them can be compared by sorting.
 bool shapeLess(const sp::Shape& a, const sp::Shape& b) {
   if (a.kind != b.kind) return a.kind < b.kind;
@@ -377,6 +392,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   trajectory_pub_ = nh_.advertise<trajectory_msgs::JointTrajectory>("planned_trajectory", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   cspace_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("cspace", 1, true);
+  cspace_obstacles_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("cspace_obstacles", 1, true);
   if (params_.execute) {
     joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
     execution_timer_ = nh_.createSteadyTimer(ros::WallDuration(1.0 / params_.execution_rate),
@@ -440,86 +456,111 @@ bool PlannerRos::transformToBase(const std_msgs::Header& header, const char* wha
 void PlannerRos::obstaclesCallback(const scara_planner::CircleObstacles::ConstPtr& msg) {
   PlanarTransform to_base;
   if (!transformToBase(msg->header, "obstacles", &to_base)) return;
-  std::vector<sp::Shape> shapes;
+  std::lock_guard<std::mutex> updating(update_mutex_);
   std::string why;
-  const sp::Status s = shapesFromMessage(*msg, to_base, params_.max_obstacles, &shapes, &why);
+  const sp::Status s = shapesFromMessage(*msg, to_base, params_.max_obstacles, &incoming_, &why);
   if (s != sp::Status::kOk) {
     logRejected("obstacles rejected, previous obstacles kept: " + errorMessage(s, why));
     return;
   }
-  acceptObstacles(shapes, msg->header, "obstacles");
+  acceptObstacles(msg->header, "obstacles");
 }
 
 void PlannerRos::workcellCallback(const scara_planner::Workcell::ConstPtr& msg) {
   PlanarTransform to_base;
   if (!transformToBase(msg->header, "workcell", &to_base)) return;
-  std::vector<sp::Shape> shapes;
+  std::lock_guard<std::mutex> updating(update_mutex_);
   std::string why;
-  const sp::Status s = workcellFromMessage(*msg, to_base, params_.max_obstacles, &shapes, &why);
+  const sp::Status s = workcellFromMessage(*msg, to_base, params_.max_obstacles, &incoming_, &why);
   if (s != sp::Status::kOk) {
     logRejected("workcell rejected, previous obstacles kept: " + errorMessage(s, why));
     return;
   }
-  acceptObstacles(shapes, msg->header, "workcell");
+  acceptObstacles(msg->header, "workcell");
 }
 
-void PlannerRos::acceptObstacles(const std::vector<sp::Shape>& shapes, const std_msgs::Header& header,
-                                 const char* what) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<sp::Shape> previous = obstacles_;  // what the active trajectory is known to be free of
-  const sp::Status applied = applyObstacles(shapes);
+void PlannerRos::acceptObstacles(const std_msgs::Header& header, const char* what) {
+  // obstacles_ and obstacle_ids_ change only here, with both locks held, so this thread may
+  // read them holding update_mutex_ alone.
+  const std::vector<sp::Shape>& shapes = incoming_;
+  std::vector<std::size_t> changed;
+  if (shapes.size() == obstacles_.size()) {
+    for (std::size_t i = 0; i < shapes.size() && changed.size() <= kIncrementalChanges; ++i)
+      if (!sameShape(shapes[i], obstacles_[i])) changed.push_back(i);
+  }
+  if (shapes.size() == obstacles_.size() && changed.size() <= kIncrementalChanges) {
+    // A few shapes moved (the usual sensor update): move only those, which re-rasterises only
+    // their columns, at once, so that no plan has to.
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& map = planner_.obstacleMap();
+    std::vector<sp::Shape> moved;
+    for (std::size_t i : changed) {
+      const sp::Status s = map.move(obstacle_ids_[i], shapes[i]);
+      if (s != sp::Status::kOk) {  // not reached: shapes are validated
+        logRejected(std::string(what) + " rejected: " + errorMessage(s));
+        map.prepare();
+        return;
+      }
+      obstacles_[i] = shapes[i];
+      moved.push_back(shapes[i]);
+    }
+    map.prepare();
+    finishObstacleUpdateLocked(header, moved);
+    return;
+  }
+  // A new set: built and rasterised apart, while plans go on against the current set, then
+  // swapped in at once. The map and the shape list swapped out are kept for the next update,
+  // whose contents replace theirs in storage already allocated.
+  sp::Planner<>::Map& staged = spare_map_;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& live = planner_.obstacleMap();
+    const sp::Status s = staged.configure(live.robot(), live.grid(), live.options());
+    if (s != sp::Status::kOk) {  // not reached: the planner is configured alike
+      logRejected(std::string(what) + " rejected, previous obstacles kept: " + errorMessage(s));
+      return;
+    }
+  }
+  staged.setDeferred(true);  // one rasterisation of every column by prepare()
+  const sp::Status applied = staged.assign(shapes.data(), shapes.size());
   if (applied != sp::Status::kOk) {
     logRejected(std::string(what) + " rejected, previous obstacles kept: " + errorMessage(applied));
     return;
   }
+  staged.prepare();
+  std::vector<sp::ObstacleId> ids(shapes.size());
+  std::size_t next = 0;
+  staged.forEachObstacle([&](sp::ObstacleId id, const sp::Planner<>::Map::ShapeType&) { ids[next++] = id; });
+  std::lock_guard<std::mutex> lock(mutex_);
+  const sp::Status s = planner_.swapObstacleMap(staged);
+  if (s != sp::Status::kOk) {  // not reached: configured from the planner's own map
+    logRejected(std::string(what) + " rejected, previous obstacles kept: " + errorMessage(s));
+    return;
+  }
+  obstacles_.swap(incoming_);  // incoming_: the previous set now
+  obstacle_ids_.swap(ids);
+  finishObstacleUpdateLocked(header, newShapesLocked(incoming_));
+}
+
+void PlannerRos::finishObstacleUpdateLocked(const std_msgs::Header& header, const std::vector<sp::Shape>& fresh) {
   obstacles_header_ = header;
   if (obstacles_header_.frame_id.empty()) obstacles_header_.frame_id = params_.base_frame;
   visualization_dirty_ = true;
   obstacle_markers_.reset();
-  checkActiveTrajectoryLocked(previous);
+  obstacle_cspace_stale_ = true;
+  checkActiveTrajectoryLocked(fresh);
 }
 
-sp::Status PlannerRos::applyObstacles(const std::vector<sp::Shape>& circles) {
-  auto& map = planner_.obstacleMap();  // changes only: nothing to rasterise first
-  auto same = [](const sp::Shape& a, const sp::Shape& b) {
-    if (a.kind != b.kind || a.height != b.height) return false;
-    if (a.kind == sp::ShapeKind::kCircle)
-      return a.circle.x == b.circle.x && a.circle.y == b.circle.y && a.circle.radius == b.circle.radius;
-    if (a.vertex_count != b.vertex_count) return false;
-    for (std::size_t i = 0; i < a.vertex_count; ++i)
-      if (a.vertices[i] != b.vertices[i]) return false;
-    return true;
-  };
-  // A few circles moved (the usual sensor update): move only those, which re-rasterises (with
-  // the default deferral: marks for the next plan) only their columns. Otherwise rebuild.
-  if (circles.size() == obstacles_.size()) {
-    std::vector<std::size_t> changed;
-    for (std::size_t i = 0; i < circles.size() && changed.size() <= 8; ++i)
-      if (!same(circles[i], obstacles_[i])) changed.push_back(i);
-    if (changed.size() <= 8) {
-      for (std::size_t i : changed) {
-        const sp::Status s = map.move(obstacle_ids_[i], circles[i]);
-        if (s != sp::Status::kOk) return s;  // not reached: circles are validated
-        obstacles_[i] = circles[i];
-      }
-      return sp::Status::kOk;
-    }
-  }
-  std::vector<sp::ObstacleId> ids(circles.size());
-  map.clear();
-  for (std::size_t i = 0; i < circles.size(); ++i) {
-    const sp::Status s = map.add(circles[i], &ids[i]);
-    if (s != sp::Status::kOk) {
-      // Restore the previous set so that a failure leaves the state as it was.
-      map.clear();
-      for (std::size_t j = 0; j < obstacles_.size(); ++j)
-        if (map.add(obstacles_[j], &obstacle_ids_[j]) != sp::Status::kOk) break;
-      return s;
-    }
-  }
-  obstacles_ = circles;
-  obstacle_ids_.swap(ids);
-  return sp::Status::kOk;
+std::vector<sp::Shape> PlannerRos::newShapesLocked(const std::vector<sp::Shape>& previous) const {
+  // Only a trajectory that executes (simulated) or is assumed to be followed is checked.
+  const bool follows = params_.execute || params_.assume_trajectory_followed;
+  std::vector<sp::Shape> fresh;
+  if (!params_.replan || !active_.running || !follows) return fresh;
+  std::vector<sp::Shape> known = previous;
+  std::sort(known.begin(), known.end(), shapeLess);
+  for (const sp::Shape& shape : obstacles_)
+    if (!std::binary_search(known.begin(), known.end(), shape, shapeLess)) fresh.push_back(shape);
+  return fresh;
 }
 
 void PlannerRos::jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -988,7 +1029,7 @@ bool PlannerRos::remainingMotionFree(const ActiveTrajectory& active, double t,
   return true;
 }
 
-void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previous) {
+void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& candidates) {
   // Only a trajectory that executes (simulated) or is assumed to be followed can be blocked.
   const bool follows = params_.execute || params_.assume_trajectory_followed;
   if (!params_.replan || !active_.running || !follows) return;
@@ -1001,22 +1042,18 @@ void PlannerRos::checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previ
   }
   if (!active_.replannable) return;
   // The trajectory is free of every obstacle it was planned against and of every obstacle an
-  // earlier update checked, so only obstacles new in this update can block it; of those, only
-  // the ones the arm can reach (every arm point is within max(L1 + r1, L1 + L2 + r2) of the
-  // base; a fence always can).
+  // earlier update checked, so only the obstacles new in this update (candidates) can block
+  // it; of those, only the ones the arm can reach (every arm point is within
+  // max(L1 + r1, L1 + L2 + r2) of the base; a fence always can).
   const sp::Robot& robot = params_.planner.robot;
   const double reach = std::max(robot.link_length[0] + robot.link_radius[0],
                                 robot.link_length[0] + robot.link_length[1] + robot.link_radius[1]) +
                        planner_.obstacleMap().options().clearance + 1e-3;  // 1 mm beyond any extra margin used
-  std::vector<sp::Shape> known = previous;
-  std::sort(known.begin(), known.end(), shapeLess);
   std::vector<sp::Shape> fresh;
-  for (const sp::Shape& shape : obstacles_) {
+  for (const sp::Shape& shape : candidates) {
     bool bounded = true;
     const sp::CircleObstacle c = sp::boundingCircle(shape, &bounded);
-    if ((!bounded || std::hypot(c.x, c.y) - c.radius <= reach) &&
-        !std::binary_search(known.begin(), known.end(), shape, shapeLess))
-      fresh.push_back(shape);
+    if (!bounded || std::hypot(c.x, c.y) - c.radius <= reach) fresh.push_back(shape);
   }
   if (fresh.empty() || remainingMotionFree(active_, t, fresh)) return;
 
@@ -1091,6 +1128,7 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
   bool show_motion = false;
   sp::AxisMotion<> motion;
   std::vector<std::uint32_t> cells;
+  std::unique_ptr<nav_msgs::OccupancyGrid> by_obstacle;
   const ros::Time stamp = ros::Time::now();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -1106,6 +1144,11 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
     if (show_motion) motion = shown_motion_;
     cells = shown_cells_;
     grid = cspaceToOccupancyGrid(planner_.cspace(), shown_cells_, params_.style.cspace, params_.base_frame, stamp);
+    if (obstacle_cspace_stale_) {  // once per obstacle set
+      obstacle_cspace_stale_ = false;
+      by_obstacle = std::make_unique<nav_msgs::OccupancyGrid>(
+          cspaceByObstacle(planner_.cspace(), params_.style.cspace, params_.base_frame, stamp));
+    }
   }
   // The message itself is put together without the planner's lock.
   SceneView scene;
@@ -1120,6 +1163,7 @@ void PlannerRos::visualizationTimerCallback(const ros::SteadyTimerEvent&) {
   scene.grid = &planner_.grid();  // fixed after configure
   markers_pub_.publish(makeMarkers(scene, params_.style, params_.base_frame, stamp));
   cspace_pub_.publish(grid);
+  if (by_obstacle) cspace_obstacles_pub_.publish(*by_obstacle);
 }
 
 }  // namespace scara_planner_ros

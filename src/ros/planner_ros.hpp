@@ -141,8 +141,11 @@ class PlannerRos {
   void workcellCallback(const scara_planner::Workcell::ConstPtr& msg);
   /// The planar transform from a message's frame into the base frame; false (logged) if none.
   bool transformToBase(const std_msgs::Header& header, const char* what, PlanarTransform* to_base);
-  /// Applies a validated obstacle set received with header (under the lock).
-  void acceptObstacles(const std::vector<sp::Shape>& shapes, const std_msgs::Header& header, const char* what);
+  /// Makes the validated obstacle set in incoming_, received with header, the current one
+  /// (update_mutex_ held): a few moved shapes are moved in the planner's map, any other set is
+  /// built and rasterised in spare_map_ while plans go on, then swapped in. Either way no later
+  /// plan rasterises anything.
+  void acceptObstacles(const std_msgs::Header& header, const char* what);
   void jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg);
   /// The `plan` service. The answer is a PlanReply: a scara_planner/PlanResponse on the wire
   /// whose points are sampled while it is serialised (plan_reply.hpp).
@@ -151,7 +154,12 @@ class PlannerRos {
   void visualizationTimerCallback(const ros::SteadyTimerEvent& event);
 
   // The functions below expect mutex_ to be held.
-  sp::Status applyObstacles(const std::vector<sp::Shape>& shapes);
+  /// After obstacles_ changed: the header, the markers, and the active trajectory checked
+  /// against `fresh` (the shapes new in this update).
+  void finishObstacleUpdateLocked(const std_msgs::Header& header, const std::vector<sp::Shape>& fresh);
+  /// The shapes of obstacles_ not in `previous`, when an active trajectory may need the check
+  /// (checkActiveTrajectoryLocked); otherwise none.
+  std::vector<sp::Shape> newShapesLocked(const std::vector<sp::Shape>& previous) const;
   /// Plans start -> goal on the grid and runs the core trajectory layer on the path; `stop`
   /// (the planning_timeout) ends any stage with kStopped and a detail naming the stage.
   PlanOutcome planLocked(const sp::JointVector& start, const sp::JointVector& goal, const sp::StopPredicate& stop);
@@ -183,9 +191,10 @@ class PlannerRos {
   bool stopLocked(const ros::SteadyTime& now, MotionChange change);
   Motion motionLocked(const ros::SteadyTime& now) const;
   /// After an obstacle update: stop and replan when the rest of the active trajectory collides
-  /// (only while it executes, or is assumed to). Only obstacles not in `previous` (the set the
-  /// trajectory is already known to be free of) and within the arm's reach are checked.
-  void checkActiveTrajectoryLocked(const std::vector<sp::Shape>& previous);
+  /// (only while it executes, or is assumed to). Only the shapes new in the update
+  /// (`candidates`; the trajectory is known to be free of the others) within the arm's reach
+  /// are checked.
+  void checkActiveTrajectoryLocked(const std::vector<sp::Shape>& candidates);
   bool remainingMotionFree(const ActiveTrajectory& active, double t, const std::vector<sp::Shape>& shapes) const;
   void logRejected(const std::string& what);
 
@@ -193,12 +202,15 @@ class PlannerRos {
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
   ros::Subscriber obstacles_sub_, workcell_sub_, joint_states_sub_;
-  ros::Publisher trajectory_pub_, markers_pub_, cspace_pub_, joint_states_pub_;
+  ros::Publisher trajectory_pub_, markers_pub_, cspace_pub_, cspace_obstacles_pub_, joint_states_pub_;
   ros::ServiceServer plan_srv_;
   ros::SteadyTimer execution_timer_, visualization_timer_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
+  std::mutex update_mutex_;  ///< one obstacle update at a time (taken before mutex_); guards:
+  std::vector<sp::Shape> incoming_;  ///< the set being taken; after a swap, the previous one
+  sp::Planner<>::Map spare_map_;     ///< where a new set is built; after a swap, the previous map
   mutable std::mutex mutex_;
   sp::Planner<> planner_;
   sp::PathResult<> path_;
@@ -215,6 +227,7 @@ class PlannerRos {
   std::vector<std::uint32_t> shown_cells_;
   bool visualization_dirty_ = true;
   std::shared_ptr<const std::vector<visualization_msgs::Marker>> obstacle_markers_;  ///< null: rebuild
+  bool obstacle_cspace_stale_ = true;  ///< cspace_obstacles to rebuild and publish
   MotionListener motion_listener_;
 
   std::mutex log_mutex_;

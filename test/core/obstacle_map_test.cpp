@@ -280,3 +280,203 @@ TEST(ObstacleMap, DeferredCopyReadsPendingColumnsBlocked) {
   EXPECT_EQ(borderedMismatch(copy), "");
   EXPECT_EQ(m.columnsRasterized(), 0u);
 }
+
+namespace {
+
+/// n circles of radius r with centres uniform in the disc (cx, cy, R - r): a dense blob, as a
+/// depth sensor gives.
+std::vector<sp::CircleObstacle> blob(std::mt19937* rng, double cx, double cy, double big, double r, int n) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<sp::CircleObstacle> out;
+  while (static_cast<int>(out.size()) < n) {
+    const double x = u(*rng), y = u(*rng);
+    if (x * x + y * y > 1.0) continue;
+    out.push_back(sp::CircleObstacle{cx + (big - r) * x, cy + (big - r) * y, r});
+  }
+  return out;
+}
+
+/// The same circles added one by one (add() never culls): the reference cells and queries.
+sp::ObstacleMap<> addedOneByOne(const sp::Robot& robot, const sp::GridGeometry& g, const sp::CSpaceOptions& o,
+                                const std::vector<sp::CircleObstacle>& cs) {
+  sp::ObstacleMap<> m;
+  EXPECT_EQ(m.configure(robot, g, o), sp::Status::kOk);
+  for (const sp::CircleObstacle& c : cs) EXPECT_EQ(m.add(c), sp::Status::kOk);
+  EXPECT_EQ(m.coveredCount(), 0u);
+  return m;
+}
+
+}  // namespace
+
+TEST(ObstacleMap, CulledCirclesChangeNoCellNoMotionCheckAndNoDistance) {
+  const unsigned seed = testSeed(31);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uq(-2.0, 2.0);
+  sp::Robot robot;
+  robot.link_radius = {0.02, 0.01};
+  for (sp::CellMode mode : {sp::CellMode::kConservative, sp::CellMode::kCenter}) {
+    for (double clearance : {0.0, 0.004}) {
+      sp::CSpaceOptions o;
+      o.mode = mode;
+      o.clearance = clearance;
+      const sp::GridGeometry g = gridFor(robot, 2.0);
+      std::vector<sp::CircleObstacle> cs = blob(&rng, 0.35, 0.40, 0.08, 0.005, 1500);
+      for (const auto& c : blob(&rng, 0.20, -0.42, 0.06, 0.005, 800)) cs.push_back(c);
+      for (const auto& c : blob(&rng, -0.30, 0.10, 0.05, 0.012, 150)) cs.push_back(c);  // another size
+      sp::ObstacleMap<> culled;
+      ASSERT_EQ(culled.configure(robot, g, o), sp::Status::kOk);
+      ASSERT_EQ(culled.assign(cs.data(), cs.size()), sp::Status::kOk);
+      // Dense blobs: most circles are inside the others, the ones on the rim are not.
+      EXPECT_GT(culled.coveredCount(), cs.size() / 3) << "seed " << seed;
+      EXPECT_LT(culled.coveredCount(), cs.size() - 50) << "seed " << seed;
+      EXPECT_EQ(culled.obstacleCount(), cs.size());
+      const sp::ObstacleMap<> full = addedOneByOne(robot, g, o, cs);
+      ASSERT_EQ(blockedById(culled), blockedById(full)) << "seed " << seed;
+      ASSERT_EQ(borderedMismatch(culled), "");
+      for (int i = 0; i < 300; ++i) {
+        const sp::JointVector a(uq(rng), uq(rng)), b(uq(rng), uq(rng));
+        ASSERT_EQ(culled.motionFree(a, b), full.motionFree(a, b)) << a.transpose() << " -> " << b.transpose();
+        ASSERT_EQ(culled.motionFree(a, b, clearance + 0.01, 1e-10), full.motionFree(a, b, clearance + 0.01, 1e-10));
+        ASSERT_EQ(culled.configurationFree(a), full.configurationFree(a));
+        const double m_culled = culled.minimumMargin(a), m_full = full.minimumMargin(a);
+        if (m_full >= 0.0) ASSERT_EQ(m_culled, m_full) << a.transpose();  // a distance: the same
+        else ASSERT_LT(m_culled, 0.0);  // a depth: only its sign is promised
+        const sp::ArmPose pose = sp::forwardKinematics(robot, a);
+        const double c_culled = culled.clearanceAt(pose), c_full = full.clearanceAt(pose);
+        if (c_full > 0.0) ASSERT_EQ(c_culled, c_full) << a.transpose();
+        else ASSERT_LE(c_culled, 0.0);
+      }
+    }
+  }
+}
+
+TEST(ObstacleMap, RemovingOrMovingACoveringCircleRestoresWhatItCovered) {
+  const unsigned seed = testSeed(32);
+  std::mt19937 rng(seed);
+  sp::Robot robot;
+  const sp::GridGeometry g = gridFor(robot, 3.0);
+  for (bool deferred : {false, true}) {
+    sp::CSpaceOptions o;
+    std::vector<sp::CircleObstacle> cs = blob(&rng, 0.35, 0.40, 0.05, 0.006, 400);
+    sp::ObstacleMap<> m;
+    ASSERT_EQ(m.configure(robot, g, o), sp::Status::kOk);
+    m.setDeferred(deferred);
+    ASSERT_EQ(m.assign(cs.data(), cs.size()), sp::Status::kOk);
+    ASSERT_GT(m.coveredCount(), 0u);
+    // ids are the input order after assign(); moves and removals of covering and covered
+    // circles alike, far away (the covered ones near it are exposed) and back.
+    std::vector<bool> alive(cs.size(), true);
+    for (int step = 0; step < 60; ++step) {
+      const std::size_t k = rng() % cs.size();
+      if (!alive[k]) continue;
+      if (step % 3 == 0) {
+        ASSERT_EQ(m.remove(static_cast<sp::ObstacleId>(k)), sp::Status::kOk);
+        alive[k] = false;
+      } else {
+        std::uniform_real_distribution<double> u(-0.6, 0.6);
+        cs[k] = sp::CircleObstacle{u(rng), u(rng), 0.03};
+        ASSERT_EQ(m.move(static_cast<sp::ObstacleId>(k), cs[k]), sp::Status::kOk);
+      }
+      std::vector<sp::CircleObstacle> now;
+      for (std::size_t i = 0; i < cs.size(); ++i)
+        if (alive[i]) now.push_back(cs[i]);
+      ASSERT_EQ(m.obstacleCount(), now.size());
+      const sp::ObstacleMap<> full = addedOneByOne(robot, g, o, now);
+      m.rasterizeAll();
+      ASSERT_EQ(blockedById(m), blockedById(full)) << "step " << step << " seed " << seed;
+      ASSERT_EQ(borderedMismatch(m), "");
+    }
+  }
+}
+
+TEST(ObstacleMap, OnlyAsTallCirclesCoverAndSparseSetsAreNotCulled) {
+  sp::Robot robot;
+  const sp::GridGeometry g = gridFor(robot, 3.0);
+  sp::CSpaceOptions o;
+  std::mt19937 rng(7);
+  std::vector<sp::Shape> shapes;
+  for (const auto& c : blob(&rng, 0.35, 0.40, 0.05, 0.006, 300)) shapes.push_back(sp::Shape::makeCircle(c));
+  // Low circles among tall ones: a low one may be culled (a taller one holds it), a tall one
+  // only by tall ones.
+  for (std::size_t i = 0; i < shapes.size(); i += 2) shapes[i].height = 0.1;
+  sp::ObstacleMap<> m;
+  ASSERT_EQ(m.configure(robot, g, o), sp::Status::kOk);
+  ASSERT_EQ(m.assign(shapes.data(), shapes.size()), sp::Status::kOk);
+  EXPECT_GT(m.coveredCount(), 0u);
+  std::vector<sp::Shape> tall;
+  for (std::size_t i = 1; i < shapes.size(); i += 2) tall.push_back(shapes[i]);
+  sp::ObstacleMap<> only_tall;
+  ASSERT_EQ(only_tall.configure(robot, g, o), sp::Status::kOk);
+  ASSERT_EQ(only_tall.assign(tall.data(), tall.size()), sp::Status::kOk);
+  // Every low circle culled lies inside the tall ones or other low ones: the union of all is
+  // kept, and so are the cells.
+  sp::ObstacleMap<> full;
+  ASSERT_EQ(full.configure(robot, g, o), sp::Status::kOk);
+  for (const sp::Shape& s : shapes) ASSERT_EQ(full.add(s), sp::Status::kOk);
+  EXPECT_EQ(blockedById(m), blockedById(full));
+  // Fewer than kCullThreshold circles: none culled.
+  sp::ObstacleMap<> sparse;
+  ASSERT_EQ(sparse.configure(robot, g, o), sp::Status::kOk);
+  ASSERT_EQ(sparse.assign(shapes.data(), sp::ObstacleMap<>::kCullThreshold - 1), sp::Status::kOk);
+  EXPECT_EQ(sparse.coveredCount(), 0u);
+  // A fixed-size map never culls.
+  sp::ObstacleMap<1600, 512> fixed;
+  ASSERT_EQ(fixed.configure(robot, gridFor(robot, 6.0), o), sp::Status::kOk);
+  ASSERT_EQ(fixed.assign(shapes.data(), shapes.size()), sp::Status::kOk);
+  EXPECT_EQ(fixed.coveredCount(), 0u);
+}
+
+TEST(CircleCover, EveryCulledDiscIsInsideTheKeptOnesAsSampled) {
+  // An independent check of detail::cullCoveredDiscs: points of each culled disc (its rim
+  // every 0.25 deg, and a polar grid inside) each lie strictly inside a kept disc at least as
+  // tall. Blobs of several sizes and heights, and discs just beyond the rim (out by 0.01 to 2 %
+  // of their radius), which the test must not take for covered.
+  const unsigned seed = testSeed(33);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  for (int scene = 0; scene < 6; ++scene) {
+    std::vector<sp::detail::CoverDisc> discs;
+    const double r = 0.002 + 0.01 * u01(rng), big = r * (5.0 + 10.0 * u01(rng));
+    const double cx = 0.5 * u(rng), cy = 0.5 * u(rng);
+    const int n = std::min(1500, static_cast<int>(4.0 * (big / r) * (big / r)));  // dense
+    while (static_cast<int>(discs.size()) < n) {
+      const double x = u(rng), y = u(rng);
+      if (x * x + y * y > 1.0) continue;
+      const double h = scene % 2 == 0 ? std::numeric_limits<double>::infinity() : (rng() % 2 ? 0.1 : 0.3);
+      discs.push_back({cx + (big - r) * x, cy + (big - r) * y, r * (0.8 + 0.4 * u01(rng)), h});
+    }
+    for (int k = 0; k < 40; ++k) {  // just beyond the blob's rim
+      const double a = u(rng) * sp::kPi, out = big + 0.2 * r + r * (0.0001 + 0.02 * u01(rng));
+      discs.push_back({cx + (out - r) * std::cos(a), cy + (out - r) * std::sin(a), r, std::numeric_limits<double>::infinity()});
+    }
+    std::vector<char> culled(discs.size(), 0);
+    const std::size_t count = sp::detail::cullCoveredDiscs(discs, &culled);
+    EXPECT_GT(count, discs.size() / 10) << "scene " << scene << " seed " << seed;
+    std::size_t n_culled = 0;
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+      if (!culled[i]) continue;
+      ++n_culled;
+      const sp::detail::CoverDisc& d = discs[i];
+      std::vector<std::size_t> near;  // the kept discs as tall that meet this one
+      for (std::size_t j = 0; j < discs.size(); ++j)
+        if (j != i && !culled[j] && discs[j].h >= d.h && std::hypot(d.x - discs[j].x, d.y - discs[j].y) < d.r + discs[j].r)
+          near.push_back(j);
+      auto held = [&](double x, double y) {
+        for (std::size_t j : near)
+          if (std::hypot(x - discs[j].x, y - discs[j].y) < discs[j].r) return true;
+        return false;
+      };
+      for (int k = 0; k < 1440; ++k) {
+        const double a = k * sp::kPi / 720.0;
+        ASSERT_TRUE(held(d.x + d.r * std::cos(a), d.y + d.r * std::sin(a)))
+            << "disc " << i << " rim at " << k / 4.0 << " deg, scene " << scene << " seed " << seed;
+      }
+      for (int ring = 0; ring < 5; ++ring)
+        for (int k = 0; k < 36; ++k) {
+          const double rr = d.r * ring / 5.0, a = k * sp::kPi / 18.0;
+          ASSERT_TRUE(held(d.x + rr * std::cos(a), d.y + rr * std::sin(a))) << "disc " << i << " scene " << scene;
+        }
+    }
+    EXPECT_EQ(n_culled, count);
+  }
+}

@@ -415,6 +415,59 @@ TEST(Planner, StopPredicateEndsTheRasterisationAndLeavesTheMapConsistent) {
   EXPECT_EQ(blockedById(p.cspace()), blockedById(fresh.cspace()));
 }
 
+TEST(Planner, SwapObstacleMapSwitchesToAPreparedSetThatPlansWithoutRasterising) {
+  // The node's way of taking new obstacles: a map built and prepared apart, then swapped in.
+  sp::PlannerConfig cfg;
+  cfg.step = {sp::degToRad(2.0), sp::degToRad(2.0)};
+  sp::Planner<> p, fresh;
+  ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
+  ASSERT_EQ(fresh.configure(cfg), sp::Status::kOk);
+  const std::vector<sp::CircleObstacle> ref = {{0.35, 0.40, 0.08}, {0.20, -0.42, 0.06}};
+  ASSERT_EQ(p.setObstacles(ref.data(), ref.size()), sp::Status::kOk);
+  const sp::JointVector a(sp::degToRad(-119.0), sp::degToRad(-119.0)), b(sp::degToRad(119.0), sp::degToRad(119.0));
+  sp::PathResult<> r, expect;
+  ASSERT_EQ(p.plan(a, b, &r), sp::Status::kOk);  // the search keeps copies of these cells
+
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<sp::CircleObstacle> circles;
+  for (int i = 0; i < 200; ++i) circles.push_back(sp::CircleObstacle{0.3 * u(rng), 0.3 + 0.2 * u(rng), 0.01});
+  sp::Planner<>::Map staged;
+  const auto& live = p.obstacleMap();
+  ASSERT_EQ(staged.configure(live.robot(), live.grid(), live.options()), sp::Status::kOk);
+  staged.setDeferred(true);
+  ASSERT_EQ(staged.assign(circles.data(), circles.size()), sp::Status::kOk);
+  staged.prepare();
+  EXPECT_EQ(staged.pendingColumns(), 0u);
+  const std::uint64_t before = p.obstacleMap().revision();
+  ASSERT_EQ(p.swapObstacleMap(staged), sp::Status::kOk);
+  EXPECT_GT(p.obstacleMap().revision(), before);
+  EXPECT_EQ(p.obstacleMap().obstacleCount(), circles.size());
+  EXPECT_EQ(staged.obstacleCount(), ref.size());  // the previous set, to reuse or drop
+  EXPECT_TRUE(p.obstacleMap().deferred());                  // the planner's setting
+
+  const std::size_t rasterized = p.obstacleMap().columnsRasterized();
+  ASSERT_EQ(fresh.setObstacles(circles.data(), circles.size()), sp::Status::kOk);
+  const sp::Status got = p.plan(a, b, &r), want = fresh.plan(a, b, &expect);
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(p.obstacleMap().columnsRasterized(), rasterized);  // nothing left to rasterise
+  EXPECT_EQ(r.cost, expect.cost);
+  EXPECT_EQ(r.cell_ids.size(), expect.cell_ids.size());
+  EXPECT_EQ(blockedById(p.cspace()), blockedById(fresh.cspace()));
+
+  // Another configuration is refused and leaves both maps as they were.
+  sp::Planner<>::Map other;
+  sp::GridGeometry coarse;
+  ASSERT_EQ(sp::GridGeometry::make(sp::GridSpec::fromRobot(live.robot(), sp::degToRad(6.0)), &coarse), sp::Status::kOk);
+  ASSERT_EQ(other.configure(live.robot(), coarse, live.options()), sp::Status::kOk);
+  EXPECT_EQ(p.swapObstacleMap(other), sp::Status::kInvalidArgument);
+  EXPECT_EQ(p.obstacleMap().obstacleCount(), circles.size());
+  sp::CSpaceOptions wider = live.options();
+  wider.clearance = 0.01;
+  ASSERT_EQ(other.configure(live.robot(), live.grid(), wider), sp::Status::kOk);
+  EXPECT_EQ(p.swapObstacleMap(other), sp::Status::kInvalidArgument);
+}
+
 TEST(Planner, DeferredPlanRasterisesOnlyTheColumnsItNeeds) {
   // 002_link_radii at 0.25 deg: a short motion on a 1200-column grid.
   sp::Scenario s = loadScenario(std::string(SCARA_PLANNER_SCENARIO_DIR) + "/002_link_radii.yaml");

@@ -568,6 +568,52 @@ TEST(CSpaceGrid, LayoutMatchesCellIdsAndCollidingCentresAreBlocked) {
   EXPECT_NEAR(corner.y(), grid.info.origin.position.y, 1e-12);
 }
 
+TEST(CSpaceGrid, ByObstacleGivesEachBlockedCellItsFirstObstacle) {
+  // K1, a box and the fence: each blocked cell carries the value of the first obstacle (in the
+  // set's order) whose own C-space blocks it, as maps holding one obstacle each say.
+  sp::PlannerConfig cfg;
+  sp::Planner<> planner;
+  ASSERT_EQ(planner.configure(cfg), sp::Status::kOk);
+  const sp::Point2 fence[4] = {{-0.5, -0.55}, {0.62, -0.55}, {0.62, 0.6}, {-0.5, 0.6}};
+  const std::vector<sp::Shape> shapes{sp::Shape::makeCircle(0.35, 0.40, 0.08),
+                                      sp::Shape::makeBox(0.20, -0.42, 0.15, 0.08, 0.3), sp::Shape::makeKeepIn(fence, 4)};
+  ASSERT_EQ(planner.setObstacles(shapes.data(), shapes.size()), sp::Status::kOk);
+  spr::CSpaceLayout layout;
+  const auto grid = spr::cspaceByObstacle(planner.cspace(), layout, "base", ros::Time(1.0));
+  ASSERT_EQ(grid.data.size(), 1600u);
+  std::vector<std::vector<bool>> alone;
+  for (const sp::Shape& shape : shapes) {
+    sp::Planner<> one;
+    ASSERT_EQ(one.configure(cfg), sp::Status::kOk);
+    ASSERT_EQ(one.setObstacles(&shape, 1), sp::Status::kOk);
+    std::vector<bool> cells(1600);  // by map index, row * 40 + col
+    for (int row = 0; row < 40; ++row)
+      for (int col = 0; col < 40; ++col) cells[row * 40 + col] = one.cspace().blocked(sp::Cell{col, row});
+    alone.push_back(cells);
+  }
+  int counts[3] = {0, 0, 0};
+  for (int i = 0; i < 1600; ++i) {
+    std::int8_t want = 0;
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+      if (alone[k][i]) {
+        want = spr::obstacleCellValue(k);
+        ++counts[k];
+        break;
+      }
+    EXPECT_EQ(grid.data[i], want) << "cell " << i + 1;
+    EXPECT_EQ(grid.data[i] != 0, planner.cspace().blocked(sp::Cell{i % 40, i / 40})) << "cell " << i + 1;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_GT(counts[k], 0) << "obstacle " << k;
+  EXPECT_NE(spr::obstacleCellValue(0), spr::obstacleCellValue(1));
+  EXPECT_NE(spr::obstacleCellValue(1), spr::obstacleCellValue(2));
+  // A set too large to colour: blocked cells are 100.
+  std::vector<sp::CircleObstacle> many;
+  for (std::size_t i = 0; i <= spr::kMaxColouredObstacles; ++i) many.push_back({0.35 + 1e-4 * i, 0.40, 0.05});
+  ASSERT_EQ(planner.setObstacles(many.data(), many.size()), sp::Status::kOk);
+  const auto plain = spr::cspaceByObstacle(planner.cspace(), layout, "base", ros::Time(1.0));
+  for (int i = 0; i < 1600; ++i) EXPECT_EQ(plain.data[i], planner.cspace().blocked(sp::Cell{i % 40, i / 40}) ? 100 : 0);
+}
+
 TEST(Markers, ShowObstaclesArmTraceAndPath) {
   sp::PlannerConfig cfg;
   sp::Planner<> planner;

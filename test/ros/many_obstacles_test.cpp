@@ -1,6 +1,7 @@
 // rostest client: 10 000 circles of radius 5 mm filling the reference obstacles K1 and K2
 // (bench/many_circles.hpp). The plan is checked against all 10 000 circles by the independent
-// checker; the node keeps answering concurrent calls; at most max_obstacle_markers cylinders
+// checker; the node keeps answering concurrent calls, and a new set of 10 000 is taken whole
+// while plans go on; at most max_obstacle_markers cylinders
 // are drawn and the rest are counted in a text marker; a planning_timeout far below what the
 // pipeline needs ends every plan with STOPPED and names the stage. Times are printed, never
 // asserted (bench/README.md has the figures).
@@ -84,6 +85,40 @@ TEST_F(ManyObstacles, PlanIsValidAgainstEveryCircleAndTheNodeKeepsAnswering) {
   for (auto& th : threads) th.join();
   EXPECT_EQ(answered.load(), 3);
   EXPECT_EQ(right.load(), 3);
+}
+
+TEST_F(ManyObstacles, ANewSetIsTakenWholeWhilePlansGoOn) {
+  // Another 10 000 circles, K1 and K2 mirrored in y: a trajectory free of one set crosses the
+  // other. Plans called while the node builds the new set are answered against one set or the
+  // other, never a mix, and each is valid against the set its obstacles_header names.
+  std::vector<Disc> mirrored;
+  for (const Disc& d : discs_) mirrored.push_back({d.x, -d.y, d.r});
+  scara_planner::CircleObstacles msg = test_helpers::obstaclesMessage(mirrored);
+  msg.header.stamp = test_helpers::uniqueStamp();
+  const ros::Time before = test_helpers::currentObstaclesStamp(plan_);
+  ASSERT_NE(before, ros::Time());
+  obstacles_pub_.publish(msg);
+  int on_before = 0, on_new = 0, checked_before = 0;
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (on_new == 0 && ros::WallTime::now() < until) {
+    Plan srv = jointRequest(start_, goal_);
+    ASSERT_TRUE(plan_.call(srv));
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    const ros::Time stamp = srv.response.obstacles_header.stamp;
+    ASSERT_TRUE(stamp == before || stamp == msg.header.stamp) << stamp;
+    if (stamp == before) {
+      ++on_before;
+      if (checked_before++ < 3) EXPECT_EQ(independent_check::checkTrajectory(srv.response.trajectory, arm_, discs_), "");
+      continue;
+    }
+    ++on_new;
+    EXPECT_EQ(independent_check::checkTrajectory(srv.response.trajectory, arm_, mirrored), "");
+    // The sets differ where it matters: this trajectory is not free of the previous set.
+    EXPECT_NE(independent_check::checkTrajectory(srv.response.trajectory, arm_, discs_), "");
+  }
+  ASSERT_EQ(on_new, 1) << "the new set was not taken within 60 s";
+  std::printf("new set of 10 000 circles: %d plans answered against the previous set before it was taken\n",
+              on_before);
 }
 
 TEST_F(ManyObstacles, MarkersStayBoundedAndSayWhatIsNotDrawn) {

@@ -37,7 +37,9 @@ class PlannerNode : public ::testing::Test {
  protected:
   void SetUp() override {
     obstacles_pub_ = nh_.advertise<scara_planner::CircleObstacles>("obstacles", 10);
-    plan_ = nh_.serviceClient<Plan>("plan");
+    // Persistent: one connection for the hundreds of calls below (a plain client looks the
+    // service up at the master and connects anew on every call).
+    plan_ = nh_.serviceClient<Plan>("plan", true);
     ASSERT_TRUE(plan_.waitForExistence(ros::Duration(30.0)));
     ASSERT_TRUE(test_helpers::waitForSubscribers(obstacles_pub_));
     arm_ = test_helpers::armFromParameters("/scara_planner");
@@ -46,7 +48,13 @@ class PlannerNode : public ::testing::Test {
     return test_helpers::publishAndWait(obstacles_pub_, plan_, test_helpers::obstaclesMessage(discs, frame));
   }
   Plan call(Plan srv) {
-    EXPECT_TRUE(plan_.call(srv));
+    if (!plan_.call(srv)) {
+      // A dropped connection is made again once; a second failure is the node's.
+      std::printf("plan call failed (connection %s): reconnecting once\n", plan_.isValid() ? "open" : "dropped");
+      plan_ = nh_.serviceClient<Plan>("plan", true);
+      EXPECT_TRUE(plan_.waitForExistence(ros::Duration(5.0)));
+      EXPECT_TRUE(plan_.call(srv));
+    }
     return srv;
   }
   /// The trajectory of a successful response: well formed, within limits, collision-free,
