@@ -31,9 +31,10 @@ struct MoveCosts {
 /// Which search expands the grid. Both return the optimal grid cost; they may return different
 /// paths of that cost.
 enum class SearchAlgorithm : std::uint8_t {
-  kAuto,       ///< jump points where they apply (conservative cells, corner cutting), else A*
+  kAuto,       ///< jump points where they apply (corner cutting, the move costs' rule), else A*
   kAStar,      ///< plain A*: every cell it reaches is an expansion (the reference method)
-  kJumpPoint,  ///< A* over jump points only; kInvalidArgument where it does not apply
+  kJumpPoint,  ///< A* over jump points only (centre cells: checked, A* where a move fails);
+               ///< kInvalidArgument where it does not apply
 };
 
 /// "auto", "astar" or "jump_point", as the CLI, the scenario files and the ROS parameter spell it.

@@ -107,8 +107,10 @@ class Planner {
 
   /// Validates and applies the configuration; removes all obstacles. kInvalidRobot,
   /// kInvalidGrid, kInvalidArgument (also: SearchAlgorithm::kJumpPoint where it does not
-  /// apply, i.e. centre cells, no corner cutting, or move costs outside its rule),
-  /// kCapacityExceeded.
+  /// apply, i.e. no corner cutting, move costs outside its rule, or centre cells in a
+  /// fixed-size planner), kCapacityExceeded. With centre cells, jump point search runs first
+  /// and its path is kept when every move of it passes the move check (it is optimal then);
+  /// otherwise A* with the checks decides.
   [[nodiscard]] Status configure(const PlannerConfig& config) {
     configured_ = false;
     Status s = validate(config.robot);
@@ -140,8 +142,10 @@ class Planner {
       const double t1 = s1 / config.max_velocity[0], t2 = s2 / config.max_velocity[1];
       costs = MoveCosts{t1, t2, t1 > t2 ? t1 : t2};
     }
-    const bool jump_ok = config.cspace.mode == CellMode::kConservative &&
-                         jumpPointApplies(costs, config.search.corner_cutting);
+    // Centre cells take jump points in growable planners (fixed-size ones keep A*: no second
+    // search in the firmware's flash).
+    const bool jump_ok = jumpPointApplies(costs, config.search.corner_cutting) &&
+                         (MaxCells == 0 || config.cspace.mode == CellMode::kConservative);
     if (config.search.algorithm == SearchAlgorithm::kJumpPoint && !jump_ok) return Status::kInvalidArgument;
     use_jump_point_ = jump_ok && config.search.algorithm != SearchAlgorithm::kAStar;
     if (use_jump_point_) {
@@ -316,15 +320,62 @@ class Planner {
       return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
     }
     auto blocked = [this](CellIndex c) { return map_.blocked(c); };
-    if (use_jump_point_)
-      return jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s, g, costs_,
-                             config_.search, hooks.stop, &workspace_);
-    if (map_.options().mode == CellMode::kConservative)
-      return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
+    const bool centre = map_.options().mode == CellMode::kCenter;
+    if (use_jump_point_) {
+      SearchResult jr = jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s,
+                                        g, costs_, config_.search, hooks.stop, &workspace_);
+      // Centre cells: the search above lets every move between free cells, a relaxation of
+      // the moves A* checks one by one, so its cost is a lower bound. When every move of its
+      // path passes the check, that path is optimal; otherwise (and for no path, whose
+      // component A* counts) A* decides.
+      if constexpr (MaxCells == 0) {
+        if (centre && jr.status != Status::kStopped && jr.status != Status::kCapacityExceeded &&
+            !(jr.status == Status::kOk && jumpPathMovesFree(g))) {
+          SearchResult ar = aStarWithMoveChecks(s, g, hooks);
+          ar.expanded += jr.expanded;
+          ar.scanned += jr.scanned;
+          return ar;
+        }
+      }
+      return jr;
+    }
+    if (!centre) return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
+    return aStarWithMoveChecks(s, g, hooks);
+  }
+
+  /// A* over the centre cells, every move checked (certified) as it is met.
+  SearchResult aStarWithMoveChecks(CellIndex s, CellIndex g, const PlanHooks& hooks) {
+    const GridGeometry& grid = map_.grid();
+    auto blocked = [this](CellIndex c) { return map_.blocked(c); };
     auto move_ok = [this, &grid](CellIndex a, CellIndex b) {
       return map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)));
     };
     return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
+  }
+
+  /// After a jump point search that reached cell g: does every move of its path pass the
+  /// centre-cell move check? Each straight run between two jump points is one straight joint
+  /// motion, checked whole first and, if that is not proven, move by move.
+  bool jumpPathMovesFree(CellIndex g) const {
+    using Ws = Workspace;
+    const GridGeometry& grid = map_.grid();
+    const std::int64_t n2 = grid.rows();
+    for (CellIndex c = g;;) {
+      const std::uint8_t k = workspace_.parent(c);
+      if (k == Ws::kNoParent) return true;
+      const std::int64_t step = detail::kDirCol[k] * n2 + detail::kDirRow[k];
+      const std::uint32_t len = workspace_.jumpLength(c);
+      const CellIndex back = static_cast<CellIndex>(static_cast<std::int64_t>(c) - step * len);
+      if (!map_.motionFree(grid.centre(grid.cell(back)), grid.centre(grid.cell(c)))) {
+        if (len == 1) return false;
+        for (std::uint32_t j = 0; j < len; ++j) {
+          const CellIndex a = static_cast<CellIndex>(static_cast<std::int64_t>(back) + step * j);
+          const CellIndex b = static_cast<CellIndex>(static_cast<std::int64_t>(a) + step);
+          if (!map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)))) return false;
+        }
+      }
+      c = back;
+    }
   }
 
   double detourCost(int col) const { return detail::detourCost(costs_, start_cell_, goal_cell_, col, map_.grid().rows()); }

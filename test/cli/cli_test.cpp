@@ -95,9 +95,15 @@ TEST(Cli, SearchFlagPicksTheSearchAndBothGiveTheSameCost) {
   EXPECT_GT(jj["scanned"].get<int>(), 0);
   EXPECT_EQ(ja["scanned"], 0);
   EXPECT_NEAR(ja["cost_deg"].get<double>(), jj["cost_deg"].get<double>(), 1e-9);
+  // Centre cells: jump points, their path's moves checked; the same cost as A*.
+  const auto centre = nlohmann::json::parse(run("--json --cell-mode center").out);
+  const auto centre_astar = nlohmann::json::parse(run("--json --cell-mode center --search astar").out);
+  EXPECT_EQ(centre["search"], "jump_point");
+  EXPECT_EQ(centre_astar["search"], "astar");
+  EXPECT_NEAR(centre["cost_deg"].get<double>(), centre_astar["cost_deg"].get<double>(), 1e-9);
   // Where jump points do not apply: auto falls back to A*, an explicit request is an input error.
-  EXPECT_EQ(nlohmann::json::parse(run("--json --cell-mode center").out)["search"], "astar");
-  const CliRun bad = run("--json --cell-mode center --search jump_point");
+  EXPECT_EQ(nlohmann::json::parse(run("--json --no-corner-cutting").out)["search"], "astar");
+  const CliRun bad = run("--json --no-corner-cutting --search jump_point");
   EXPECT_EQ(bad.exit_code, 2) << bad.out;
   EXPECT_EQ(run("--search dfs").exit_code, 2);
   EXPECT_EQ(run("--search").exit_code, 2);

@@ -452,11 +452,91 @@ TEST(JumpPoint, PlannerChoosesItOnlyWhereItApplies) {
   EXPECT_EQ(p.configure(cfg), sp::Status::kInvalidArgument);
   EXPECT_FALSE(p.configured());
   cfg.search.corner_cutting = true;
-  cfg.cspace.mode = sp::CellMode::kCenter;  // moves are vetted one by one: no jumping
-  EXPECT_EQ(p.configure(cfg), sp::Status::kInvalidArgument);
+  cfg.cspace.mode = sp::CellMode::kCenter;  // jump points first, their path's moves checked
+  ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
+  EXPECT_EQ(p.searchAlgorithm(), sp::SearchAlgorithm::kJumpPoint);
   cfg.search.algorithm = sp::SearchAlgorithm::kAuto;
   ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
-  EXPECT_EQ(p.searchAlgorithm(), sp::SearchAlgorithm::kAStar);
+  EXPECT_EQ(p.searchAlgorithm(), sp::SearchAlgorithm::kJumpPoint);
+  // A fixed-size planner keeps A* for centre cells (one search in the firmware's flash).
+  sp::Planner<1600, 8> fixed;
+  ASSERT_EQ(fixed.configure(cfg), sp::Status::kOk);
+  EXPECT_EQ(fixed.searchAlgorithm(), sp::SearchAlgorithm::kAStar);
+  cfg.search.algorithm = sp::SearchAlgorithm::kJumpPoint;
+  EXPECT_EQ(fixed.configure(cfg), sp::Status::kInvalidArgument);
+}
+
+// Centre cells: where a straight run of the jump points' path clips an obstacle between two
+// free cell centres, A* with the move checks decides, and both searches give the same cost.
+TEST(JumpPoint, CentreCellsTakeTheJumpPathOnlyWhenEveryMoveIsFree) {
+  const sp::Scenario s = sp::referenceScenario();
+  int jump_kept = 0, astar_decided = 0;
+  for (double step_deg : {6.0, 3.0, 2.0, 1.0}) {
+    for (double r : {0.0, 0.01, 0.03}) {
+      double cost[2];
+      sp::SearchAlgorithm ran[2];
+      for (int k = 0; k < 2; ++k) {
+        sp::PlannerConfig cfg;
+        cfg.robot = s.robot;
+        cfg.robot.link_radius = {r, r};
+        cfg.step = {sp::degToRad(step_deg), sp::degToRad(step_deg)};
+        cfg.cspace.mode = sp::CellMode::kCenter;
+        cfg.search.algorithm = k == 0 ? sp::SearchAlgorithm::kAStar : sp::SearchAlgorithm::kJumpPoint;
+        sp::Planner<> p;
+        ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
+        ASSERT_EQ(p.setObstacles(s.obstacles.data(), s.obstacles.size()), sp::Status::kOk);
+        sp::PathResult<> res;
+        const sp::JointVector start = p.grid().centre(sp::Cell{0, 0});
+        const sp::JointVector goal = p.grid().centre(sp::Cell{p.grid().cols() - 1, p.grid().rows() - 1});
+        ASSERT_EQ(p.plan(start, goal, &res), sp::Status::kOk) << step_deg << " deg, radius " << r;
+        cost[k] = res.cost;
+        ran[k] = res.algorithm;
+        // Every move of the path is one the centre cells allow.
+        for (std::size_t i = 1; i < res.cell_ids.size(); ++i) {
+          sp::Cell a, b;
+          p.grid().cellOfId(res.cell_ids[i - 1], &a);
+          p.grid().cellOfId(res.cell_ids[i], &b);
+          EXPECT_TRUE(p.obstacleMap().motionFree(p.grid().centre(a), p.grid().centre(b)));
+        }
+      }
+      EXPECT_EQ(ran[0], sp::SearchAlgorithm::kAStar);
+      EXPECT_NEAR(cost[0], cost[1], 1e-9 * (1.0 + cost[0])) << step_deg << " deg, radius " << r;
+      (ran[1] == sp::SearchAlgorithm::kJumpPoint ? jump_kept : astar_decided)++;
+    }
+  }
+  EXPECT_GT(jump_kept, 0);
+}
+
+// A 1 mm circle at the tip of (-114, -114) deg, the corner shared by cells 1 and 42 on the
+// empty grid's diagonal: both cell centres are free, the diagonal move between them is not.
+// The jump points' straight diagonal fails its check, so A* decides, with A*'s cost.
+TEST(JumpPoint, CentreCellsFallBackToAStarWhereAJumpRunClipsAnObstacle) {
+  sp::PlannerConfig cfg;
+  cfg.robot.link_length = {0.35, 0.25};
+  cfg.cspace.mode = sp::CellMode::kCenter;
+  const sp::ArmPose corner = sp::forwardKinematics(cfg.robot, sp::JointVector(sp::degToRad(-114.0), sp::degToRad(-114.0)));
+  const sp::CircleObstacle pin{corner.tip.x(), corner.tip.y(), 0.001};
+  double cost[2];
+  for (int k = 0; k < 2; ++k) {
+    cfg.search.algorithm = k == 0 ? sp::SearchAlgorithm::kAStar : sp::SearchAlgorithm::kAuto;
+    sp::Planner<> p;
+    ASSERT_EQ(p.configure(cfg), sp::Status::kOk);
+    ASSERT_EQ(p.setObstacles(&pin, 1), sp::Status::kOk);
+    const sp::JointVector a = p.grid().centre(sp::Cell{0, 0}), b = p.grid().centre(sp::Cell{39, 39});
+    const sp::JointVector c42 = p.grid().centre(sp::Cell{1, 1});
+    ASSERT_TRUE(p.obstacleMap().configurationFree(a));
+    ASSERT_TRUE(p.obstacleMap().configurationFree(c42));
+    ASSERT_FALSE(p.obstacleMap().motionFree(a, c42));
+    sp::PathResult<> r;
+    ASSERT_EQ(p.plan(a, b, &r), sp::Status::kOk);
+    EXPECT_EQ(r.algorithm, sp::SearchAlgorithm::kAStar);
+    ASSERT_GE(r.cell_ids.size(), 2u);
+    EXPECT_NE(r.cell_ids[1], 42u);  // not through the clipped diagonal move
+    cost[k] = r.cost;
+  }
+  // Longer than the free diagonal (39 diagonal steps), the same as A*'s.
+  EXPECT_GT(cost[1], 39.0 * std::sqrt(2.0) * sp::degToRad(6.0) * (1.0 + 1e-9));
+  EXPECT_NEAR(cost[0], cost[1], 1e-9 * cost[0]);
 }
 
 TEST(JumpPoint, ReferenceCaseSameCostAsAStarWithFarFewerExpansions) {

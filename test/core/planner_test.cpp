@@ -124,15 +124,28 @@ TEST_P(ScenarioPlan, EveryModeAgreesWithReferences) {
   ASSERT_TRUE(s.goal.has_value());
   for (sp::CellMode mode : {sp::CellMode::kConservative, sp::CellMode::kCenter}) {
     for (bool cc : {true, false}) {
+      Outcome by[2];
+      int k = 0;
       for (sp::SearchAlgorithm alg : {sp::SearchAlgorithm::kAuto, sp::SearchAlgorithm::kAStar}) {
-        const Outcome o = planScenario(s, mode, cc, alg);
-        // kAuto runs jump point search exactly where it applies.
-        const bool jump = mode == sp::CellMode::kConservative && cc && alg == sp::SearchAlgorithm::kAuto;
+        const Outcome o = by[k++] = planScenario(s, mode, cc, alg);
+        // kAuto runs jump point search exactly where it applies (with corner cutting); with
+        // centre cells its path stands when every move passes the check, else A* decides (and
+        // always for no path, whose component A* counts).
+        const bool jump = cc && alg == sp::SearchAlgorithm::kAuto;
         if (o.status == sp::Status::kOk || o.status == sp::Status::kNoPath) {
-          EXPECT_EQ(o.path.algorithm, jump ? sp::SearchAlgorithm::kJumpPoint : sp::SearchAlgorithm::kAStar);
+          if (!jump || (mode == sp::CellMode::kConservative))
+            EXPECT_EQ(o.path.algorithm, jump ? sp::SearchAlgorithm::kJumpPoint : sp::SearchAlgorithm::kAStar);
+          else if (o.status == sp::Status::kNoPath)
+            EXPECT_EQ(o.path.algorithm, sp::SearchAlgorithm::kAStar);
         }
         EXPECT_EQ(audit(s, mode, cc, o), "") << sp::toString(mode) << (cc ? "" : " no-corner-cutting") << " "
                                              << sp::toString(alg) << " status " << sp::toKey(o.status);
+      }
+      // Both searches: the same status and the same optimal cost.
+      EXPECT_EQ(by[0].status, by[1].status) << sp::toString(mode) << (cc ? "" : " no-corner-cutting");
+      if (by[0].status == sp::Status::kOk && by[1].status == sp::Status::kOk) {
+        EXPECT_NEAR(by[0].path.cost, by[1].path.cost, 1e-9 * (1.0 + by[1].path.cost))
+            << sp::toString(mode) << (cc ? "" : " no-corner-cutting");
       }
     }
   }
