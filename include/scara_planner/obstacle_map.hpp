@@ -446,8 +446,8 @@ class ObstacleMap {
   /// Exact: does configuration q collide with any obstacle (using the options' clearance)?
   bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
 
-  /// Smallest margin over all obstacles (metres, +inf without any), with the options'
-  /// clearance. Many obstacles are searched through the bounding-circle hierarchy: only those
+  /// Smallest margin over the obstacles that can block the links (metres, +inf without any),
+  /// with the options' clearance; those out of reach or under the links do not count. Many obstacles are searched through the bounding-circle hierarchy: only those
   /// whose enclosing circle is nearer than the best margin found are looked at.
   double minimumMargin(const JointVector& q) const {
     double m = std::numeric_limits<double>::infinity();
@@ -578,7 +578,13 @@ class ObstacleMap {
         if (!visit(slots_[id])) return;
       bool go = true;
       auto leaf = [&](std::uint32_t id) { return go = visit(slots_[id]); };
-      detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, leaf);
+      if (near_count_ <= kTreeThreshold) {
+        // Few obstacles in reach (the rest far): visited as a plain scan, as a small map is;
+        // their common enclosing circle would cost a test and prune nothing.
+        for (std::size_t k = 0; k < near_count_ && go; ++k) leaf(tree_items_[k]);
+      } else {
+        detail::visitBoundingTree(tree_nodes_.data(), tree_size_, tree_items_.data(), descend, leaf);
+      }
       if (far && go && far_count_ != 0 && farMayMatter(far_clearance)) {
         if (!far_tree_valid_) buildFarTree();
         detail::visitBoundingTree(far_nodes_.data(), far_size_, far_.data(), descend, leaf);
@@ -587,7 +593,7 @@ class ObstacleMap {
   }
 
   void buildTree() const {
-    tree_size_ = far_size_ = 0;
+    tree_size_ = far_size_ = near_count_ = 0;
     unbounded_.clear();
     bool ok = bounds_.resize(slots_.size()) && tree_items_.resize(slots_.size()) && far_.resize(slots_.size());
     std::size_t n = 0, n_far = 0;
@@ -602,6 +608,7 @@ class ObstacleMap {
     if (ok) ok = tree_nodes_.resize(2 * n + 1) && far_nodes_.resize(2 * n_far + 1);
     SCARA_PLANNER_ASSERT(ok);  // every buffer holds at least as many entries as slots_
     tree_size_ = detail::buildBoundingTree(bounds_.data(), tree_items_.data(), n, tree_nodes_.data());
+    near_count_ = n;
     // The far obstacles' own hierarchy waits for a query that needs it (buildFarTree()); the
     // nearest point of any of them that can meet a link tells which queries may.
     far_count_ = n_far;
@@ -957,6 +964,7 @@ class ObstacleMap {
   mutable Buffer<std::uint32_t, kTreeCap> tree_items_, unbounded_, far_;
   mutable Buffer<detail::BoundingNode, kTreeNodes> tree_nodes_;
   mutable std::size_t tree_size_ = 0;
+  mutable std::size_t near_count_ = 0;  // bounded obstacles in the near hierarchy, tree_items_[0, near_count_)
   // The same over the obstacles that block nothing at the options' clearance (far_: their
   // slots), looked at only by queries with a larger clearance.
   mutable Buffer<detail::BoundingNode, kTreeNodes> far_nodes_;

@@ -133,10 +133,11 @@ TEST_P(ScenarioPlan, EveryModeAgreesWithReferences) {
         // always for no path, whose component A* counts).
         const bool jump = cc && alg == sp::SearchAlgorithm::kAuto;
         if (o.status == sp::Status::kOk || o.status == sp::Status::kNoPath) {
-          if (!jump || (mode == sp::CellMode::kConservative))
+          if (!jump || (mode == sp::CellMode::kConservative)) {
             EXPECT_EQ(o.path.algorithm, jump ? sp::SearchAlgorithm::kJumpPoint : sp::SearchAlgorithm::kAStar);
-          else if (o.status == sp::Status::kNoPath)
+          } else if (o.status == sp::Status::kNoPath) {
             EXPECT_EQ(o.path.algorithm, sp::SearchAlgorithm::kAStar);
+          }
         }
         EXPECT_EQ(audit(s, mode, cc, o), "") << sp::toString(mode) << (cc ? "" : " no-corner-cutting") << " "
                                              << sp::toString(alg) << " status " << sp::toKey(o.status);

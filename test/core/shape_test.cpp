@@ -86,34 +86,31 @@ TEST(ShapeMap, IncrementalAndDeferredPolygonMapsEqualAFreshEagerBuild) {
   }
 }
 
-TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
-  std::mt19937 rng(testSeed(23));
+/// Compares the map's queries on `shapes` (which go through its broad phase) with a scan of
+/// every shape, on random short motions with extra clearance 0 and `extra`; returns how many
+/// of the motions are free. The minimum margin counts the obstacles that can block the links,
+/// here the first `blocking` shapes.
+int expectQueriesEqualAScan(const std::vector<sp::Shape>& shapes, std::size_t blocking, double extra_clearance,
+                            std::mt19937* rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   sp::Robot robot;
   robot.link_radius = {0.01, 0.005};
   const sp::GridGeometry grid = gridOf(robot, 6.0);
   sp::ObstacleMap<> map;
-  ASSERT_EQ(map.configure(robot, grid, sp::CSpaceOptions{}), sp::Status::kOk);
-  // Small obstacles (boxes and circles of 5 to 20 mm), so that motions are both free and not.
-  std::vector<sp::Shape> shapes;
-  for (int i = 0; i < 120; ++i) {
-    const sp::Point2 c(-0.65 + 1.3 * u(rng), -0.65 + 1.3 * u(rng));
-    shapes.push_back(i % 2 ? sp::Shape::makeCircle(c.x(), c.y(), 0.005 + 0.01 * u(rng))
-                           : sp::Shape::makeBox(c.x(), c.y(), 0.01 + 0.02 * u(rng), 0.01 + 0.02 * u(rng), 6.0 * u(rng)));
-  }
-  ASSERT_EQ(map.assign(shapes.data(), shapes.size()), sp::Status::kOk);
+  EXPECT_EQ(map.configure(robot, grid, sp::CSpaceOptions{}), sp::Status::kOk);
+  EXPECT_EQ(map.assign(shapes.data(), shapes.size()), sp::Status::kOk);
   int free_motions = 0;
   for (int q = 0; q < 200; ++q) {
-    const sp::JointVector a(-2.0 + 4.0 * u(rng), -2.0 + 4.0 * u(rng));
-    const sp::JointVector b = a + sp::JointVector(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5));
-    const double extra = q % 2 ? 0.02 : 0.0;
+    const sp::JointVector a(-2.0 + 4.0 * u(*rng), -2.0 + 4.0 * u(*rng));
+    const sp::JointVector b = a + sp::JointVector(0.2 * (u(*rng) - 0.5), 0.2 * (u(*rng) - 0.5));
+    const double extra = q % 2 ? extra_clearance : 0.0;
     bool scan_free = true;
     double scan_margin = std::numeric_limits<double>::infinity(), scan_clear = scan_margin;
     std::size_t scan_id = 0;
     const sp::ArmPose pose = sp::forwardKinematics(robot, a);
     for (std::size_t i = 0; i < shapes.size(); ++i) {
       scan_free = scan_free && sp::motionFree(robot, shapes[i], extra, a, b);
-      scan_margin = std::min(scan_margin, sp::configurationMargin(robot, pose, shapes[i], 0.0));
+      if (i < blocking) scan_margin = std::min(scan_margin, sp::configurationMargin(robot, pose, shapes[i], 0.0));
       const double c = std::min(sp::linkMargin(shapes[i], pose, 0, robot.link_radius[0]),
                                 sp::linkMargin(shapes[i], pose, 1, robot.link_radius[1]));
       if (c < scan_clear) {
@@ -133,9 +130,46 @@ TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
       EXPECT_EQ(id, scan_id) << q;
     }
   }
+  return free_motions;
+}
+
+/// A small box or circle (5 to 20 mm) centred at c.
+sp::Shape smallShape(const sp::Point2& c, int i, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return i % 2 ? sp::Shape::makeCircle(c.x(), c.y(), 0.005 + 0.01 * u(*rng))
+               : sp::Shape::makeBox(c.x(), c.y(), 0.01 + 0.02 * u(*rng), 0.01 + 0.02 * u(*rng), 6.0 * u(*rng));
+}
+
+TEST(ShapeMap, BoundingHierarchyGivesTheAnswersOfAScanOfEveryObstacle) {
+  std::mt19937 rng(testSeed(23));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Small obstacles, so that motions are both free and not.
+  std::vector<sp::Shape> shapes;
+  for (int i = 0; i < 120; ++i) shapes.push_back(smallShape(sp::Point2(-0.65 + 1.3 * u(rng), -0.65 + 1.3 * u(rng)), i, &rng));
+  const int free_motions = expectQueriesEqualAScan(shapes, shapes.size(), 0.02, &rng);
   // Both answers occur, so the comparison means something.
   EXPECT_GT(free_motions, 10);
   EXPECT_LT(free_motions, 190);
+}
+
+TEST(ShapeMap, FewObstaclesInReachAmongManyOutOfReachGiveTheAnswersOfAScan) {
+  // 8 obstacles in front of the base and in reach (the near set is scanned) and 100 out of
+  // reach, 0.66 to 0.8 m from the base: the extra clearance of 0.1 m brings some of those
+  // within the motion checks' reach; the minimum margin leaves them out.
+  std::mt19937 rng(testSeed(29));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<sp::Shape> shapes;
+  for (int i = 0; i < 8; ++i) {
+    const double r = 0.15 + 0.4 * u(rng), a = sp::degToRad(-100.0 + 200.0 * u(rng));
+    shapes.push_back(smallShape(sp::Point2(r * std::cos(a), r * std::sin(a)), i, &rng));
+  }
+  for (int i = 0; i < 100; ++i) {
+    const double r = 0.66 + 0.14 * u(rng), a = 2.0 * sp::kPi * u(rng);
+    shapes.push_back(smallShape(sp::Point2(r * std::cos(a), r * std::sin(a)), i, &rng));
+  }
+  const int free_motions = expectQueriesEqualAScan(shapes, 8, 0.1, &rng);
+  EXPECT_GT(free_motions, 10);
+  EXPECT_LT(free_motions, 199);
 }
 
 TEST(ShapeMap, ObstaclesNoTallerThanTheLinksUndersideBlockNothing) {
