@@ -55,10 +55,17 @@ void checkRun(const Scenario& s, const RunReport& r) {
   // is not negative (a negative proven lower bound would mean a colliding trajectory).
   const auto& sm = r.smoothed_path;
   if (sm.empty() || sm[0] != s.start || sm[sm.size() - 1] != r.goal) failInvariant("shortened path ends", r.message);
-  const double T = r.trajectory.duration();
+  // A jerk-limited run (limits.max_jerk_deg_s3 or a Z axis) goes through planThirdAxis: its
+  // motion is the third-axis one, and `trajectory` stays empty.
+  const double T = motionDuration(r);
   if (!std::isfinite(T) || T < 0.0) failInvariant("trajectory duration", r.message);
-  if (r.trajectory.evaluate(0.0).q != s.start || r.trajectory.evaluate(T).q != r.goal)
+  if (r.third_axis) {
+    const AxisMotion<>& m = r.third_axis->result.motion;
+    if (evaluate(m, 0.0).joints.q != s.start || evaluate(m, T).joints.q != r.goal)
+      failInvariant("jerk-limited motion does not run exactly from start to goal", r.message);
+  } else if (r.trajectory.evaluate(0.0).q != s.start || r.trajectory.evaluate(T).q != r.goal) {
     failInvariant("trajectory does not run exactly from start to goal", r.message);
+  }
   if (r.samples.empty() || r.samples[0].q != s.start || r.samples[r.samples.size() - 1].q != r.goal)
     failInvariant("samples do not run exactly from start to goal", r.message);
   for (std::size_t i = 0; i < r.samples.size(); ++i)
