@@ -143,9 +143,6 @@ int main(int argc, char** argv) {
     t_again.push_back(ms(t6, t7));
     t_again_whole.push_back(ms(t6, t7) + ms(t2, t4));
   }
-  // The node's way of taking a new set (src/ros/planner_ros.cpp): a map of its own, filled and
-  // prepared (every column rasterised, the broad phase built) while plans go on, then swapped
-  // in; the plan after it rasterises nothing.
   // The whole plan as the node runs it (grid search, trajectory layer, sampling every 4 ms):
   // the first status that is not kOk, or kOk.
   auto wholePlan = [&] {
@@ -157,6 +154,9 @@ int main(int argc, char** argv) {
     sp::Buffer<sp::TrajectoryState, 0> states;
     return sp::sampleTrajectory(smoothed.trajectory, 0.004, &states);
   };
+  // The node's way of taking a new set (src/ros/planner_ros.cpp): a map of its own, filled and
+  // prepared (every column rasterised, the broad phase built) while plans go on, then swapped
+  // in; the plan after it rasterises nothing.
   std::vector<double> t_update, t_swap, t_after;
   for (int i = 0; i <= reps; ++i) {
     sp::Planner<>::Map staged;

@@ -319,7 +319,6 @@ class Planner {
       };
       return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
     }
-    auto blocked = [this](CellIndex c) { return map_.blocked(c); };
     const bool centre = map_.options().mode == CellMode::kCenter;
     if (use_jump_point_) {
       SearchResult jr = jumpPointSearch(grid, map_.bits(), map_.borderedBits(), map_.columnBands(), map_.revision(), s,
@@ -339,18 +338,23 @@ class Planner {
       }
       return jr;
     }
-    if (!centre) return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
-    return aStarWithMoveChecks(s, g, hooks);
+    if (centre) return aStarWithMoveChecks(s, g, hooks);
+    auto blocked = [this](CellIndex c) { return map_.blocked(c); };
+    return aStar(grid, blocked, AnyMoveAllowed{}, s, g, costs_, config_.search, hooks.stop, &workspace_);
+  }
+
+  /// The centre-cell move check: is the straight motion between the centres of cells a and b
+  /// collision-free (certified)?
+  bool centreMoveFree(CellIndex a, CellIndex b) const {
+    const GridGeometry& grid = map_.grid();
+    return map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)));
   }
 
   /// A* over the centre cells, every move checked (certified) as it is met.
   SearchResult aStarWithMoveChecks(CellIndex s, CellIndex g, const PlanHooks& hooks) {
-    const GridGeometry& grid = map_.grid();
     auto blocked = [this](CellIndex c) { return map_.blocked(c); };
-    auto move_ok = [this, &grid](CellIndex a, CellIndex b) {
-      return map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)));
-    };
-    return aStar(grid, blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
+    auto move_ok = [this](CellIndex a, CellIndex b) { return centreMoveFree(a, b); };
+    return aStar(map_.grid(), blocked, move_ok, s, g, costs_, config_.search, hooks.stop, &workspace_);
   }
 
   /// After a jump point search that reached cell g: does every move of its path pass the
@@ -366,12 +370,11 @@ class Planner {
       const std::int64_t step = detail::kDirCol[k] * n2 + detail::kDirRow[k];
       const std::uint32_t len = workspace_.jumpLength(c);
       const CellIndex back = static_cast<CellIndex>(static_cast<std::int64_t>(c) - step * len);
-      if (!map_.motionFree(grid.centre(grid.cell(back)), grid.centre(grid.cell(c)))) {
+      if (!centreMoveFree(back, c)) {
         if (len == 1) return false;
         for (std::uint32_t j = 0; j < len; ++j) {
           const CellIndex a = static_cast<CellIndex>(static_cast<std::int64_t>(back) + step * j);
-          const CellIndex b = static_cast<CellIndex>(static_cast<std::int64_t>(a) + step);
-          if (!map_.motionFree(grid.centre(grid.cell(a)), grid.centre(grid.cell(b)))) return false;
+          if (!centreMoveFree(a, static_cast<CellIndex>(static_cast<std::int64_t>(a) + step))) return false;
         }
       }
       c = back;
