@@ -438,7 +438,14 @@ TEST_F(PlannerNode, ConcurrentCallsAllAnswerCorrectly) {
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&, t] {
-      ros::ServiceClient client = nh_.serviceClient<Plan>("plan");
+      // One persistent connection per thread, as doc/ros.md advises for frequent callers: the
+      // node's handler answers every call, and a fresh connection per call adds only failures
+      // of the transport.
+      ros::ServiceClient client = nh_.serviceClient<Plan>("plan", true);
+      if (!client.waitForExistence(ros::Duration(5.0))) {
+        bad += 25;
+        return;
+      }
       for (int i = 0; i < 25; ++i) {
         // Alternate valid requests and errors.
         Plan srv = (i % 3 == 2) ? jointRequest({kNaN, 0.0}, {0.0, 0.0})
