@@ -797,7 +797,7 @@ class ObstacleMap {
   /// columns [first, last]; g: the geometry of the circle (or of the polygon's enclosing circle).
   template <typename F>
   void shapeRuns(const ShapeType& shape, const detail::CircleGeometry* g, int first_col, int last_col,
-                 unsigned links, F&& f) const {
+                 unsigned links, F&& f, detail::KnownRows known = detail::KnownRows{}) const {
     if (shape.kind == ShapeKind::kCircle) {
       // The circle's own geometry (a slot's): nothing else on this frame, which plan() reaches
       // through deferral (firmware stack).
@@ -806,15 +806,16 @@ class ObstacleMap {
       runsOf<detail::SpanList>(raster, first_col, last_col, f);
       return;
     }
-    if constexpr (MaxVertices > 0) polygonRuns(shape, first_col, last_col, links, f);
+    if constexpr (MaxVertices > 0) polygonRuns(shape, first_col, last_col, links, f, known);
   }
 
   /// A polygon's runs, apart so that its geometry's stack lives only while it runs.
   template <typename F>
-  void polygonRuns(const ShapeType& shape, int first_col, int last_col, unsigned links, F& f) const {
+  void polygonRuns(const ShapeType& shape, int first_col, int last_col, unsigned links, F& f,
+                   detail::KnownRows known) const {
     detail::PolygonGeometry<MaxVertices> pg;
-    detail::makePolygonGeometry(robot_, shape, options_.clearance, options_.tolerance, &pg);
-    detail::PolygonRasterizer<MaxVertices> raster(pg, grid_, options_.mode, links);
+    detail::makePolygonGeometry(robot_, shape, options_.clearance, options_.tolerance, &pg, true, false);
+    detail::PolygonRasterizer<MaxVertices> raster(pg, grid_, options_.mode, links, known);
     runsOf<typename detail::PolygonRasterizer<MaxVertices>::Spans>(raster, first_col, last_col, f);
   }
 
@@ -860,8 +861,11 @@ class ObstacleMap {
     }
   }
 
+  /// Adds the cells of obstacle s in columns [first, last], none of them pending (their bits
+  /// hold only cells blocked for certain, which a polygon then need not prove again).
   void rasterizeColumns(const Slot& s, int first_col, int last_col) {
     columns_rasterized_ += static_cast<std::size_t>(last_col - first_col + 1);
+    const detail::KnownRows known{bits_.data(), static_cast<std::size_t>(grid_.rows())};
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
@@ -875,7 +879,7 @@ class ObstacleMap {
       for (int band = first >> 6; band <= (last >> 6); ++band) word[static_cast<std::size_t>(band) * block_cols] |= bit;
       dirty_[static_cast<std::size_t>(col >> 6)] |= bit;
       empty_ = false;
-    });
+    }, known);
   }
 
   /// Frees the cells of columns [first, last] in both bitmaps: one range each, and in the

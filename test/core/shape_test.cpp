@@ -1,8 +1,12 @@
 // The shape seam inside the map: incremental and deferred polygon maps against a fresh eager
 // build, the bounding-circle hierarchy against a plain scan of every obstacle, heights under
-// the links, and boxes.
+// the links, boxes, and the closed forms of a polygon's column (detail/shape_column.hpp)
+// against the exact segment test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -206,6 +210,175 @@ TEST(ShapeMap, BoxCornersAreTheRotatedRectangle) {
   EXPECT_NEAR(sp::polygon::doubleArea(b.vertices.data(), 4), 2.0 * 0.08, 1e-12);
   EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0, 0, 0.0, 1.0, 0.0)), sp::ShapeError::kBadSize);
   EXPECT_EQ(sp::shapeError(sp::Shape::makeBox(0, 0, 1.0, -1.0, 0.0)), sp::ShapeError::kBadSize);
+}
+
+/// A random convex polygon about c: n points on an ellipse at increasing angles, turned.
+std::vector<sp::Point2> randomConvex(std::mt19937& rng, const sp::Point2& c) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 3 + static_cast<int>(rng() % 9);
+  std::vector<double> a;
+  for (int i = 0; i < n; ++i) a.push_back(sp::kTwoPi * u(rng));
+  std::sort(a.begin(), a.end());
+  const double rx = 0.01 + 0.15 * u(rng), ry = 0.01 + 0.15 * u(rng), turn = sp::kTwoPi * u(rng);
+  std::vector<sp::Point2> v;
+  for (double t : a) {
+    const sp::Point2 p(rx * std::cos(t), ry * std::sin(t));
+    v.push_back(c + sp::Point2(std::cos(turn) * p.x() - std::sin(turn) * p.y(), std::sin(turn) * p.x() + std::cos(turn) * p.y()));
+  }
+  return v;
+}
+
+TEST(PolygonColumn, ConvexConeHoldsExactlyTheDirectionsInWhichTheSegmentCollides) {
+  std::mt19937 rng(testSeed(41));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sp::Robot robot;
+  int cones = 0, declined = 0, hit_directions = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const sp::Point2 c(-0.5 + u(rng), -0.5 + u(rng));
+    std::vector<sp::Point2> v = rng() % 3 == 0 ? std::vector<sp::Point2>{} : randomConvex(rng, c);
+    sp::Shape s;
+    if (v.empty()) {
+      s = sp::Shape::makeBox(c.x(), c.y(), 0.01 + 0.3 * u(rng), 0.01 + 0.1 * u(rng), sp::kTwoPi * u(rng));
+    } else {
+      if (rng() % 2) std::reverse(v.begin(), v.end());  // either orientation
+      s = sp::Shape::makePolygon(v.data(), v.size());
+    }
+    if (sp::shapeError(s) != sp::ShapeError::kNone) continue;
+    robot.link_radius = {0.0, rng() % 4 == 0 ? 0.0 : 0.04 * u(rng)};
+    sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
+    sp::detail::makePolygonGeometry(robot, s, 0.0, 0.0, &g, true, false);
+    ASSERT_TRUE(g.convex);
+    const sp::Point2 e(-0.6 + 1.2 * u(rng), -0.6 + 1.2 * u(rng));
+    const double inflation = rng() % 2 ? g.delta[1] : 0.1 * u(rng), length = 0.05 + 0.4 * u(rng);
+    sp::detail::Arc arc;
+    if (!g.convexCone(e, inflation, length, &arc)) {
+      ++declined;  // e not clearly outside: the caller takes the per-feature arcs
+      continue;
+    }
+    ++cones;
+    ASSERT_LT(arc.half, sp::kPi / 2 + 1e-9) << "trial " << trial;
+    for (int k = 0; k < 720; ++k) {
+      const double phi = sp::kTwoPi * (k + u(rng)) / 720.0;
+      const bool hits = sp::polygon::segmentCollides(g.v, static_cast<std::size_t>(g.n), false, e,
+                                                      e + length * sp::Point2(std::cos(phi), std::sin(phi)), inflation);
+      const double off = arc.empty() ? sp::kPi : std::fabs(sp::wrapPi(phi - arc.centre));
+      if (!arc.empty() && std::fabs(off - arc.half) < 1e-7) continue;  // at an end: touching
+      hit_directions += hits;
+      ASSERT_EQ(hits, !arc.empty() && off < arc.half)
+          << "trial " << trial << " phi " << phi << " arc " << arc.centre << " +- " << arc.half;
+    }
+  }
+  EXPECT_GT(cones, 250);
+  EXPECT_GT(declined, 0);
+  EXPECT_GT(hit_directions, 1000);
+}
+
+TEST(PolygonColumn, ConvexFenceArcsHoldExactlyTheForearmDirectionsThatCollide) {
+  std::mt19937 rng(testSeed(47));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int elbows = 0, hit_directions = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    sp::Robot robot;
+    robot.link_length = {0.2 + 0.3 * u(rng), 0.1 + 0.3 * u(rng)};
+    robot.link_radius = {0.0, rng() % 4 == 0 ? 0.0 : 0.04 * u(rng)};
+    std::vector<sp::Point2> v = randomConvex(rng, sp::Point2(-0.05 + 0.1 * u(rng), -0.05 + 0.1 * u(rng)));
+    const double scale = 3.0 + 3.0 * u(rng);  // about the base, some 0.1 .. 1 m out
+    for (sp::Point2& p : v) p *= scale;
+    if (rng() % 2) std::reverse(v.begin(), v.end());
+    const sp::Shape fence = sp::Shape::makeKeepIn(v.data(), v.size());
+    if (sp::shapeError(fence) != sp::ShapeError::kNone) continue;
+    sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
+    sp::detail::makePolygonGeometry(robot, fence, 0.0, 0.0, &g, true, false);
+    ASSERT_TRUE(g.convex && g.keep_in);
+    for (int k = 0; k < 8; ++k) {
+      const double q1 = sp::kTwoPi * u(rng);
+      const sp::Point2 e = robot.link_length[0] * sp::Point2(std::cos(q1), std::sin(q1));
+      if (sp::polygon::pointCollides(g.v, static_cast<std::size_t>(g.n), true, e, g.delta[1])) continue;
+      ++elbows;
+      std::vector<sp::detail::Arc> arcs;
+      g.fenceArcs(e, 0.0, [&](const sp::detail::Arc& a) { arcs.push_back(a); });
+      for (int j = 0; j < 360; ++j) {
+        const double phi = sp::kTwoPi * (j + u(rng)) / 360.0;
+        const bool hits = sp::polygon::segmentCollides(
+            g.v, static_cast<std::size_t>(g.n), true, e, e + robot.link_length[1] * sp::Point2(std::cos(phi), std::sin(phi)), g.delta[1]);
+        bool in = false, at_end = false;
+        for (const sp::detail::Arc& a : arcs) {
+          const double off = std::fabs(sp::wrapPi(phi - a.centre));
+          in = in || a.full() || off < a.half;
+          at_end = at_end || std::fabs(off - a.half) < 1e-7;
+        }
+        if (at_end) continue;
+        hit_directions += hits;
+        ASSERT_EQ(hits, in) << "trial " << trial << " q1 " << q1 << " phi " << phi;
+      }
+    }
+  }
+  EXPECT_GT(elbows, 200);
+  EXPECT_GT(hit_directions, 1000);
+}
+
+TEST(PolygonColumn, ConvexConeDeclinesFencesAndNonConvexPolygons) {
+  sp::Robot robot;
+  robot.link_radius = {0.01, 0.01};
+  const sp::Point2 l[6] = {{0.3, 0.3}, {0.5, 0.3}, {0.5, 0.35}, {0.35, 0.35}, {0.35, 0.5}, {0.3, 0.5}};
+  sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
+  sp::detail::makePolygonGeometry(robot, sp::Shape::makePolygon(l, 6), 0.0, 0.0, &g, true, false);
+  EXPECT_FALSE(g.convex);
+  const sp::Point2 fence[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  sp::detail::makePolygonGeometry(robot, sp::Shape::makeKeepIn(fence, 4), 0.0, 0.0, &g, true, false);
+  EXPECT_TRUE(g.convex);  // a convex fence takes fenceArcs, never convexCone
+  sp::detail::Arc arc;
+  EXPECT_FALSE(g.convexCone(sp::Point2(2.0, 0.0), 0.01, 0.2, &arc));
+  const sp::Point2 tri[3] = {{0.3, 0.0}, {0.4, 0.0}, {0.35, 0.1}};
+  sp::detail::makePolygonGeometry(robot, sp::Shape::makePolygon(tri, 3), 0.0, 0.0, &g, true, false);
+  EXPECT_TRUE(g.convex);
+  EXPECT_FALSE(g.convexCone(sp::Point2(0.35, 0.05), 0.01, 0.2, &arc));  // inside
+  EXPECT_FALSE(g.convexCone(sp::Point2(0.35, -0.005), 0.01, 0.2, &arc));  // within the inflation
+  ASSERT_TRUE(g.convexCone(sp::Point2(0.35, -0.2), 0.01, 0.1, &arc));
+  EXPECT_TRUE(arc.empty());  // out of reach
+  ASSERT_TRUE(g.convexCone(sp::Point2(0.35, -0.2), 0.01, 0.3, &arc));
+  EXPECT_NEAR(arc.centre, sp::kPi / 2, 1e-12);  // symmetric about the triangle's axis
+}
+
+TEST(PolygonColumn, TipInversePutsTheTipAtThePointWithBothElbows) {
+  std::mt19937 rng(testSeed(43));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sp::Robot robot;
+  robot.link_length = {0.35, 0.25};
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double r = 0.1 + 0.5 * u(rng), a = sp::kTwoPi * u(rng) - sp::kPi;
+    const sp::Point2 p(r * std::cos(a), r * std::sin(a));
+    double q1[2], q2[2];
+    ASSERT_EQ(sp::detail::tipInverse(0.35, 0.25, p, q1, q2), 2);
+    for (int k = 0; k < 2; ++k) {
+      const sp::ArmPose pose = sp::forwardKinematics(robot, sp::JointVector(q1[k], q2[k]));
+      EXPECT_LT((pose.tip - p).norm(), 1e-12) << "trial " << trial << " elbow " << k;
+    }
+    EXPECT_DOUBLE_EQ(q2[0], -q2[1]);
+    // Beyond a bound on cos q2: none.
+    const double c = std::cos(q2[0]);
+    EXPECT_EQ(sp::detail::tipInverse(0.35, 0.25, p, q1, q2, c + 1e-6), 0);
+  }
+  double q1[2], q2[2];
+  EXPECT_EQ(sp::detail::tipInverse(0.35, 0.25, sp::Point2(0.7, 0.0), q1, q2), 0);  // out of reach
+}
+
+TEST(PolygonColumn, AllBitsSetReadsEveryWordOfTheRange) {
+  std::uint64_t w[4] = {~0ull, ~0ull, ~0ull, ~0ull};
+  EXPECT_TRUE(sp::detail::allBitsSet(w, 0, 255));
+  EXPECT_TRUE(sp::detail::allBitsSet(w, 63, 64));
+  for (std::size_t bit : {0u, 63u, 64u, 100u, 191u, 255u}) {
+    w[bit >> 6] &= ~(1ull << (bit & 63u));
+    EXPECT_FALSE(sp::detail::allBitsSet(w, 0, 255)) << bit;
+    EXPECT_FALSE(sp::detail::allBitsSet(w, bit, bit)) << bit;
+    if (bit > 0) {
+      EXPECT_TRUE(sp::detail::allBitsSet(w, bit == 64 ? 0 : bit - 1, bit - 1)) << bit;
+    }
+    if (bit < 255) {
+      EXPECT_TRUE(sp::detail::allBitsSet(w, bit + 1, bit == 191 ? 254 : bit + 1)) << bit;
+    }
+    w[bit >> 6] |= 1ull << (bit & 63u);
+  }
 }
 
 }  // namespace

@@ -105,6 +105,18 @@ inline void setBitRange(std::uint64_t* w, std::size_t first, std::size_t last) {
   w[lw] |= lmask;
 }
 
+/// True when every bit [first, last] (inclusive) of w is set.
+inline bool allBitsSet(const std::uint64_t* w, std::size_t first, std::size_t last) {
+  const std::size_t fw = first >> 6, lw = last >> 6;
+  const std::uint64_t fmask = ~0ull << (first & 63u);
+  const std::uint64_t lmask = ~0ull >> (63u - (last & 63u));
+  if (fw == lw) return (w[fw] & (fmask & lmask)) == (fmask & lmask);
+  if ((w[fw] & fmask) != fmask || (w[lw] & lmask) != lmask) return false;
+  for (std::size_t i = fw + 1; i < lw; ++i)
+    if (w[i] != ~0ull) return false;
+  return true;
+}
+
 /// Takes the lowest run of adjacent set bits off *todo (not 0): its first bit *lo and its
 /// length *len.
 inline void popBitRun(std::uint64_t* todo, unsigned* lo, unsigned* len) {

@@ -18,17 +18,26 @@
 // (i) is cut at the values of (ii) whose q1 lies in the column, and every piece is decided by
 // one exact test: does the rigid arm at that q2 collide anywhere in [a, b] (again by events,
 // this time in the rotation angle).
+//
+// Convex shapes: a convex obstacle's fixed-q1 set is one arc (convexCone), a convex fence's
+// one arc per edge (fenceArcs); the same forms at the column's middle, widened by how far the
+// arm moves over the half column, bound every q2 that can collide in the column, so that gap
+// pieces reaching outside the bound are free untested. Pieces whose rows are all blocked
+// already (by the edge spans, or by shapes rasterised before) are not tested either.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
+#include "scara_planner/detail/bordered_bits.hpp"
 #include "scara_planner/detail/cspace_column.hpp"
 #include "scara_planner/detail/trig.hpp"
 #include "scara_planner/grid.hpp"
 #include "scara_planner/polygon.hpp"
 #include "scara_planner/shape.hpp"
+#include "scara_planner/status.hpp"
 
 namespace scara_planner {
 namespace detail {
@@ -101,7 +110,7 @@ void circleSegmentAngles(const Point2& c, double r, const Point2& p, const Point
   for (double t : ts) {
     if (t < -1e-12 || t > 1.0 + 1e-12) continue;
     const Point2 x = f + t * d;
-    ev->add(std::atan2(x.y(), x.x()) - offset);
+    ev->add(arcTan2(x.y(), x.x()) - offset);
   }
 }
 
@@ -114,7 +123,7 @@ void circleCircleAngles(const Point2& c, double r, const Point2& v, double rho, 
   if (!(d > 0.0) || !(rho > 0.0)) return;
   const double x = (r * r - rho * rho + d * d) / (2.0 * d * r);  // cosine of the angle at c
   if (!(x >= -1.0 && x <= 1.0)) return;
-  const double base = std::atan2(w.y(), w.x()), h = std::acos(x);
+  const double base = arcTan2(w.y(), w.x()), h = std::acos(x);
   ev->add(base - h - offset);
   ev->add(base + h - offset);
 }
@@ -124,7 +133,7 @@ inline void tangentAngles(const Point2& c, const Point2& v, double rho, Events* 
   const Point2 w = v - c;
   const double d = w.norm();
   if (!(d > 0.0)) return;
-  const double base = std::atan2(w.y(), w.x());
+  const double base = arcTan2(w.y(), w.x());
   ev->add(base);
   if (rho > 0.0 && rho < d) {
     const double h = std::asin(rho / d);
@@ -161,19 +170,21 @@ void arcsFromEvents(Events* ev, Hit&& hit, AngleSet* out) {
 }
 
 /// Up to two arm configurations putting the tip at p: q1[k], q2[k]; returns how many.
-inline int tipInverse(double l1, double l2, const Point2& p, double* q1, double* q2) {
+/// q2 = +-acos(c) with sin = sqrt((1 - c)(1 + c)); the two q1 differ only in the sign of the
+/// elbow's offset angle, so one arc tangent gives both.
+/// min_cos: none when cos q2 lies below it (|q2| beyond what the caller needs).
+inline int tipInverse(double l1, double l2, const Point2& p, double* q1, double* q2, double min_cos = -2.0) {
   const double r2 = p.squaredNorm();
   double c = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
-  if (c > 1.0 + 1e-12 || c < -1.0 - 1e-12) return 0;
+  if (c > 1.0 + 1e-12 || c < -1.0 - 1e-12 || c < min_cos) return 0;
   c = std::min(1.0, std::max(-1.0, c));
-  const double a = std::acos(c), phi = std::atan2(p.y(), p.x());
-  for (int k = 0; k < 2; ++k) {
-    const double s = k == 0 ? a : -a;
-    q2[k] = s;
-    double sn, cs;
-    sinCos(s, &sn, &cs);
-    q1[k] = phi - std::atan2(l2 * sn, l1 + l2 * cs);
-  }
+  const double s = std::sqrt((1.0 - c) * (1.0 + c));
+  const double a = arcTan2(s, c), phi = arcTan2(p.y(), p.x());
+  const double offset = arcTan2(l2 * s, l1 + l2 * c);
+  q2[0] = a;
+  q1[0] = phi - offset;
+  q2[1] = -a;
+  q1[1] = phi + offset;
   return 2;
 }
 
@@ -191,8 +202,8 @@ inline Arc crossingArc(const Point2& e, double length, const Point2& p, const Po
   const double t0 = std::max(0.0, (-B - sq) / A), t1 = std::min(1.0, (-B + sq) / A);
   if (!(t1 > t0)) return Arc::none();
   const Point2 y0 = f + t0 * d, y1 = f + t1 * d;
-  const double a0 = std::atan2(y0.y(), y0.x());
-  const double w = wrapPi(std::atan2(y1.y(), y1.x()) - a0);
+  const double a0 = arcTan2(y0.y(), y0.x());
+  const double w = wrapPi(arcTan2(y1.y(), y1.x()) - a0);
   return Arc{a0 + 0.5 * w, 0.5 * std::fabs(w)};
 }
 
@@ -227,10 +238,15 @@ struct PolygonGeometry {
   double delta[2] = {0.0, 0.0};  ///< inflation of each link (radius + clearance + tolerance)
   Side side[2][kMaxSides];       ///< each edge moved towards the free side by the link's inflation
   int n_side[2] = {0, 0};
+  Point2 normal[kMaxSides];      ///< each edge's outward unit normal
+  bool convex = false;           ///< convex: convexCone (an obstacle) or fenceArcs (a fence) applies
+  double normal_angle[kMaxSides];  ///< a convex fence: the direction of each outward normal
+  double line_gap[kMaxSides];      ///< a convex fence: normal . vertex - the forearm's inflation
   bool base_hits = false;  ///< the base itself is within the upper arm's inflation of the region
   AngleSet upper;  ///< q1 where the upper arm collides
   AngleSet elbow;  ///< q1 where the elbow is within the forearm's inflation of the region
   int n_candidates = 0;
+  bool candidates_ready = false;  ///< cand holds the stationary configurations (makeCandidates)
   struct Candidate {
     double q1, q2;
   };
@@ -249,6 +265,90 @@ struct PolygonGeometry {
     return polygon::pointCollides(v, static_cast<std::size_t>(n), keep_in, e, delta[1]);
   }
 
+  /// The directions from e in which the segment [e, e + length u] comes closer than
+  /// `inflation` to a convex obstacle, as one arc: the inflated obstacle is convex and e lies
+  /// outside it, so the directions to its part within `length` of e form one arc of less than
+  /// pi. That part's extreme points (seen from e) are tangent points of the vertex discs within
+  /// reach, or points where the circle of radius `length` about e meets an offset edge or a
+  /// vertex disc's circle. Every such point lies in the part, so the two extreme ones among
+  /// them bound it (compared by cross products: they all lie in one open half-plane). The same
+  /// set as the union of linkArcs, for two arc tangents. False unless e lies beyond some
+  /// edge's line by clearly more than the inflation (then linkArcs answers): the inflated
+  /// obstacle lies on the other side of that line moved by the inflation, which gives the
+  /// half-plane.
+  bool convexCone(const Point2& e, double inflation, double length, Arc* out) const {
+    if (keep_in) return false;
+    double beyond = -1.0;
+    for (int i = 0; i < n; ++i) beyond = std::max(beyond, normal[i].dot(e - v[i]));
+    if (!(beyond > inflation * (1.0 + 1e-6) + 1e-9)) return false;
+    Point2 lo = Point2::Zero(), hi = Point2::Zero();
+    bool any = false;
+    auto take = [&](const Point2& w) {
+      if (!any) {
+        lo = hi = w;
+        any = true;
+        return;
+      }
+      if (polygon::cross(lo, w) < 0.0) lo = w;
+      if (polygon::cross(hi, w) > 0.0) hi = w;
+    };
+    const double ll = length * length, ii = inflation * inflation;
+    const double far = (length + inflation) * (length + inflation);
+    for (int i = 0; i < n; ++i) {
+      const Point2 w = v[i] - e, wp(-w.y(), w.x());
+      const double dd = w.squaredNorm();
+      const double tt = dd - ii;  // > 0: e lies outside the vertex disc
+      if (tt <= ll) {             // the tangent points, t * w -+ inflation * wp up to scale
+        const double t = std::sqrt(tt);
+        take(t * w - inflation * wp);
+        take(t * w + inflation * wp);
+      }
+      // The circle about e meets the vertex disc's circle: at x along w and h across it,
+      // both times 2 |w| (only the directions count).
+      if (inflation > 0.0 && dd <= far && dd >= (length - inflation) * (length - inflation)) {
+        const double x = ll - ii + dd;
+        const double h = std::sqrt(std::max(0.0, 4.0 * dd * ll - x * x));
+        take(x * w - h * wp);
+        take(x * w + h * wp);
+      }
+      // The circle about e meets offset edge i: at f + t g for t = (-B -+ sq) / A in [0, 1],
+      // taken times A.
+      const Point2 f = v[i] + inflation * normal[i] - e, g = v[(i + 1) % n] - v[i];
+      const double A = g.squaredNorm(), B = f.dot(g), C = f.squaredNorm() - ll;
+      const double disc = B * B - A * C;
+      if (disc >= 0.0 && A > 0.0) {
+        const double sq = std::sqrt(disc);
+        for (const double t : {-B - sq, -B + sq})
+          if (t >= 0.0 && t <= A) take(A * f + t * g);
+      }
+    }
+    *out = Arc::none();
+    if (!any) return true;
+    const double a0 = arcTan2(lo.y(), lo.x());
+    const double w = wrapPi(arcTan2(hi.y(), hi.x()) - a0);
+    if (w > 0.0) *out = Arc{a0 + 0.5 * w, 0.5 * w};
+    return true;
+  }
+
+  /// A convex fence, the forearm from an elbow e clear of it (e at least the inflation inside
+  /// every edge's line): the forearm's axis stays inside the fence shrunk by the inflation (a
+  /// convex polygon, each edge's line moved inwards) exactly when its tip does, so it collides
+  /// exactly in the directions u with normal_i . (e + l2 u) > line_gap_i for some edge i: one
+  /// open arc about each outward normal. With `slack` > 0, each line moved out by it (the
+  /// directions in which the tip comes within slack of that).
+  template <typename F>
+  void fenceArcs(const Point2& e, double slack, F&& f) const {
+    for (int i = 0; i < n; ++i) {
+      const double c = (line_gap[i] - slack - normal[i].dot(e)) / l2;
+      if (c >= 1.0) continue;
+      if (c <= -1.0) {
+        f(Arc::all());
+        continue;
+      }
+      f(Arc{normal_angle[i], arcTan2(std::sqrt((1.0 - c) * (1.0 + c)), c)});
+    }
+  }
+
   /// Calls f(Arc) for each closed-form arc of directions in which link k, of length `length`
   /// and pivoting at `pivot` (clear of the region), collides.
   template <typename F>
@@ -257,7 +357,7 @@ struct PolygonGeometry {
       const Point2 w = v[i] - pivot;
       const double d = w.norm();
       if (d - length >= delta[k]) continue;  // out of reach: no arc (as sweptSegmentArc says)
-      const Arc arc = sweptSegmentArc(d, d < delta[k] ? 0.0 : std::atan2(w.y(), w.x()), length, delta[k]);
+      const Arc arc = sweptSegmentArc(d, d < delta[k] ? 0.0 : arcTan2(w.y(), w.x()), length, delta[k]);
       if (!arc.empty()) f(arc);
     }
     for (int i = 0; i < n_side[k]; ++i) {
@@ -275,17 +375,17 @@ struct PolygonGeometry {
     const Point2 t0 = e0 + l2 * unitAt(q2);
     for (int i = 0; i < n; ++i) {
       if (!(delta[1] > 0.0)) break;
-      const double d = v[i].norm(), ang = std::atan2(v[i].y(), v[i].x());
+      const double d = v[i].norm(), ang = arcTan2(v[i].y(), v[i].x());
       if (arcSegmentDistance(d, ang - b, b - a, e0, t0) < delta[1]) return true;
     }
-    const double rt = t0.norm(), at = std::atan2(t0.y(), t0.x());
+    const double rt = t0.norm(), at = arcTan2(t0.y(), t0.x());
     for (int i = 0; i < n_side[1]; ++i) {
       const Point2 p = side[1][i].a, q = side[1][i].b;
       FewEvents ev;
       auto orbit = [&](const Point2& w) {  // w's orbit meeting the forearm (arm frame)
         FewEvents local;
         circleSegmentAngles(Point2::Zero(), w.norm(), e0, t0, &local);
-        const double aw = std::atan2(w.y(), w.x());
+        const double aw = arcTan2(w.y(), w.x());
         for (int j = 0; j < local.n; ++j) ev.add(aw - local.v[j]);
       };
       orbit(p);
@@ -318,6 +418,9 @@ struct PolygonGeometry {
 /// forearm_columns false only the upper arm's set; candidates false all but the stationary
 /// configurations (what motion checks need).
 template <std::size_t V>
+void makeCandidates(PolygonGeometry<V>* g, double max_abs_q2 = kPi);
+
+template <std::size_t V>
 void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clearance, double tolerance,
                          PolygonGeometry<V>* g, bool forearm_columns = true, bool candidates = true) {
   g->v = s.vertices.data();
@@ -337,6 +440,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       const Point2& b = g->v[(i + 1) % g->n];
       const Point2 d = (b - a).normalized();
       const Point2 out = orient * Point2(d.y(), -d.x());  // outward normal
+      g->normal[i] = out;
       if (g->delta[k] > 0.0) {
         // Only the offset towards the free side bounds the inflated region (with the vertex
         // discs): outwards for an obstacle, inwards for a fence. A segment from a clear pivot
@@ -346,6 +450,20 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       } else {
         g->side[k][g->n_side[k]++] = {a, b};
       }
+    }
+  }
+  // Convex: every turn the same way as the orientation (or none).
+  g->convex = true;
+  for (int i = 0; i < g->n && g->convex; ++i) {
+    const Point2& a = g->v[i];
+    const Point2& b = g->v[(i + 1) % g->n];
+    const Point2& c = g->v[(i + 2) % g->n];
+    if (orient * polygon::cross(b - a, c - b) < 0.0) g->convex = false;
+  }
+  if (g->convex && g->keep_in) {
+    for (int i = 0; i < g->n; ++i) {
+      g->normal_angle[i] = arcTan2(g->normal[i].y(), g->normal[i].x());
+      g->line_gap[i] = g->normal[i].dot(g->v[i]) - g->delta[1];
     }
   }
   // Upper arm: the base decides everything, or the union of the closed-form arcs.
@@ -390,8 +508,19 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
     }
     arcsFromEvents(&ev, [&](double q1) { return g->elbowHits(q1); }, &g->elbow);
   }
-  if (!candidates) return;
-  // Stationary configurations of the forearm's colliding set under a rotation about the base.
+  g->n_candidates = 0;
+  g->candidates_ready = false;
+  if (candidates) makeCandidates(g);
+}
+
+/// The stationary configurations of the forearm's colliding set under a rotation about the
+/// base (see the file comment), sorted by q1; a rasteriser makes them when a column first
+/// needs them, so that shapes whose gaps all settle without them never pay for them. Only
+/// those with |q2| <= max_abs_q2 (+ a margin): the others cut no gap of a grid within that.
+template <std::size_t V>
+void makeCandidates(PolygonGeometry<V>* g, double max_abs_q2) {
+  g->candidates_ready = true;
+  const double min_cos = max_abs_q2 >= kPi - 1e-6 ? -2.0 : std::cos(max_abs_q2 + 1e-6);
   g->n_candidates = 0;
   auto add = [&](double q1, double q2) {
     if (g->n_candidates < PolygonGeometry<V>::kMaxCandidates && isFinite(q1) && isFinite(q2)) {
@@ -401,7 +530,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   };
   auto addTip = [&](const Point2& p) {
     double q1[2], q2[2];
-    const int c = tipInverse(g->l1, g->l2, p, q1, q2);
+    const int c = tipInverse(g->l1, g->l2, p, q1, q2, min_cos);
     for (int k = 0; k < c; ++k) add(q1[k], q2[k]);
   };
   const double d1 = g->delta[1];
@@ -427,15 +556,16 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       const Point2 foot = rho * u;
       for (int side = -1; side <= 1; side += 2) {
         const Point2 e = foot + (side * h) * perp;
-        const double q1 = std::atan2(e.y(), e.x());
         const Point2 to = foot - e;
         const double len = to.norm();
         if (len > g->l2) continue;
+        if (len > 0.0 && e.dot(to) < min_cos * g->l1 * len) continue;  // cos q2 below min_cos
+        const double q1 = arcTan2(e.y(), e.x());
         if (len > 0.0) {
-          add(q1, std::atan2(to.y(), to.x()) - q1);
+          add(q1, arcTan2(to.y(), to.x()) - q1);
         } else {
-          add(q1, std::atan2(perp.y(), perp.x()) - q1);
-          add(q1, std::atan2(-perp.y(), -perp.x()) - q1);
+          add(q1, arcTan2(perp.y(), perp.x()) - q1);
+          add(q1, arcTan2(-perp.y(), -perp.x()) - q1);
         }
       }
     }
@@ -445,14 +575,28 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   std::sort(g->cand, g->cand + g->n_candidates, [](const Candidate& x, const Candidate& y) { return x.q1 < y.q1; });
 }
 
+/// Cells already blocked in a column-major bitmap (`rows` bits a column), which a rasteriser
+/// need not prove again; without a bitmap, none.
+struct KnownRows {
+  const std::uint64_t* bits = nullptr;
+  std::size_t rows = 0;
+  bool all(int col, int first, int last) const {
+    const std::size_t base = static_cast<std::size_t>(col) * rows;
+    return bits != nullptr && allBitsSet(bits, base + static_cast<std::size_t>(first), base + static_cast<std::size_t>(last));
+  }
+};
+
 /// Blocked q2 set of one polygon, column by column (ascending visits reuse the edge sets).
+/// With known rows, a gap is left undecided where every row it could add is blocked already:
+/// the spans are then a subset of the exact set that, with those rows, blocks the same cells.
 template <std::size_t V>
 class PolygonRasterizer {
  public:
   using Spans = BasicSpanList<8 * static_cast<int>(V) + 8>;
 
-  PolygonRasterizer(const PolygonGeometry<V>& g, const GridGeometry& grid, CellMode mode, unsigned links)
-      : g_(g), grid_(grid), mode_(mode), links_(links) {}
+  PolygonRasterizer(PolygonGeometry<V>& g, const GridGeometry& grid, CellMode mode, unsigned links,
+                    KnownRows known = KnownRows{})
+      : g_(g), grid_(grid), mode_(mode), links_(links), known_(known) {}
 
   /// *all = every row blocked; else the open q2 spans of blocked configurations.
   void spans(int col, bool* all, Spans* out) {
@@ -473,62 +617,145 @@ class PolygonRasterizer {
     if ((links_ & kUpperArm) && g_.upper.meets(a, b)) { *all = true; return; }
     if (!(links_ & kForearm)) return;
     if (g_.elbow.meets(a, b)) { *all = true; return; }
+    // Convex: the q2 that can collide anywhere in the column ("near"), from the column's
+    // middle. An obstacle: the forearm's directions from the middle elbow with the inflation
+    // widened by how far the elbow moves (at most rho from there), widened by the half column
+    // (q2 = direction - q1). A fence: the tip's directions with the lines moved out by how far
+    // the tip moves when the arm turns by the half column. None: the column is free of the
+    // shape; else only gaps meeting the near spans can hold blocked configurations.
+    const Point2 mid_elbow = g_.l1 * unitAt(0.5 * (a + b));
+    Spans near;
+    bool pruned = false;
+    if (g_.convex && !g_.keep_in) {
+      const double rho = g_.l1 * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+      Arc cone;
+      if (g_.convexCone(mid_elbow, g_.delta[1] + rho, g_.l2, &cone)) {
+        if (cone.empty()) return;
+        addArcSpans(Arc{cone.centre, cone.half + 0.5 * (b - a) + 1e-9}, 0.5 * (a + b), &near);
+        pruned = true;
+      }
+    } else if (g_.convex) {
+      const double slack = (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+      bool every = false;
+      g_.fenceArcs(mid_elbow, slack, [&](const Arc& arc) {
+        if (arc.full()) every = true;
+        else addArcSpans(Arc{arc.centre, arc.half + 1e-9}, 0.5 * (a + b), &near);
+      });
+      if (!every) {
+        if (near.n == 0) return;
+        pruned = true;
+      }
+    }
+    if (pruned) near.normalize();
+    // (u, w) clipped to the hull of its overlap with the near spans; false when they do not
+    // meet. And: does one near span hold all of (u, w)? A piece of a gap is blocked or free
+    // as a whole, so one that reaches outside the near spans is free.
+    auto clipNear = [&](double* u, double* w) {
+      if (!pruned) return true;
+      double lo = *w, hi = *u;
+      for (int i = 0; i < near.n; ++i) {
+        const double x = std::max(*u, near.v[i].lo), y = std::min(*w, near.v[i].hi);
+        if (x < y) {
+          lo = std::min(lo, x);
+          hi = std::max(hi, y);
+        }
+      }
+      if (!(lo < hi)) return false;
+      *u = lo;
+      *w = hi;
+      return true;
+    };
+    auto insideNear = [&](double u, double w) {
+      if (!pruned) return true;
+      for (int i = 0; i < near.n; ++i)
+        if (near.v[i].lo <= u && near.v[i].hi >= w) return true;
+      return false;
+    };
     const EdgeSet& left = edge(col);
     const EdgeSet& right = edge(col + 1);
     if (left.all || right.all) { *all = true; return; }
     addSpans(left, a, out);
     addSpans(right, b, out);
     out->normalize();
-    // The gaps between the edge spans, cut at the stationary values inside the column.
+    // The gaps between the edge spans, cut at the stationary values inside the column (made
+    // when a gap first needs deciding).
     const JointRange r2{grid_.lower(1), grid_.upper(1)};
     double cuts[PolygonGeometry<V>::kMaxCandidates * 3 + 2];
     int m = 0;
-    // The candidates with q1 in [a, b] (mod 2 pi), found in the sorted list with a margin
-    // that can only add cuts: a cut splits a gap, whose parts are each decided exactly.
-    using Candidate = typename PolygonGeometry<V>::Candidate;
-    const Candidate* cs = g_.cand;
-    const int nc = g_.n_candidates;
-    auto addCuts = [&](double lo, double hi) {
-      const Candidate* first =
-          std::lower_bound(cs, cs + nc, lo, [](const Candidate& c, double x) { return c.q1 < x; });
-      for (int i = static_cast<int>(first - cs); i < nc && cs[i].q1 <= hi; ++i) {
-        const double q2 = cs[i].q2;
-        for (int k = -1; k <= 1; ++k) {
-          const double y = r2.lower + wrapTwoPi(q2 - r2.lower) + k * kTwoPi;
-          if (y > r2.lower && y < r2.upper) cuts[m++] = y;
+    bool cuts_made = false;
+    auto makeCuts = [&] {
+      cuts_made = true;
+      if (!g_.candidates_ready) makeCandidates(&g_, std::max(std::fabs(r2.lower), std::fabs(r2.upper)));
+      // The candidates with q1 in [a, b] (mod 2 pi), found in the sorted list with a margin
+      // that can only add cuts: a cut splits a gap, whose parts are each decided exactly.
+      using Candidate = typename PolygonGeometry<V>::Candidate;
+      const Candidate* cs = g_.cand;
+      const int nc = g_.n_candidates;
+      auto addCuts = [&](double lo, double hi) {
+        const Candidate* first =
+            std::lower_bound(cs, cs + nc, lo, [](const Candidate& c, double x) { return c.q1 < x; });
+        for (int i = static_cast<int>(first - cs); i < nc && cs[i].q1 <= hi; ++i) {
+          const double q2 = cs[i].q2;
+          for (int k = -1; k <= 1; ++k) {
+            const double y = r2.lower + wrapTwoPi(q2 - r2.lower) + k * kTwoPi;
+            if (y > r2.lower && y < r2.upper) cuts[m++] = y;
+          }
         }
+      };
+      constexpr double kCandidateMargin = 1e-9;
+      const double lo = wrapTwoPi(a) - kCandidateMargin, hi = lo + (b - a) + 2.0 * kCandidateMargin;
+      if (b - a + 2.0 * kCandidateMargin >= kTwoPi) {
+        addCuts(-1.0, kTwoPi + 1.0);
+      } else {
+        addCuts(lo, hi);
+        if (lo < 0.0) addCuts(lo + kTwoPi, kTwoPi + 1.0);
+        if (hi >= kTwoPi) addCuts(-1.0, hi - kTwoPi);
       }
+      std::sort(cuts, cuts + m);
     };
-    constexpr double kCandidateMargin = 1e-9;
-    const double lo = wrapTwoPi(a) - kCandidateMargin, hi = lo + (b - a) + 2.0 * kCandidateMargin;
-    if (b - a + 2.0 * kCandidateMargin >= kTwoPi) {
-      addCuts(-1.0, kTwoPi + 1.0);
-    } else {
-      addCuts(lo, hi);
-      if (lo < 0.0) addCuts(lo + kTwoPi, kTwoPi + 1.0);
-      if (hi >= kTwoPi) addCuts(-1.0, hi - kTwoPi);
-    }
-    std::sort(cuts, cuts + m);
+    // Does a piece (u, w) of the gap (g0, g1) reach a row that nothing blocks yet? Not the
+    // rows that the spans on either side of the gap block (closed rows meeting an open span),
+    // nor those known_ holds. Every row bound is widened by kRowMargin rows, so a rounding can
+    // only leave a piece to decide, never skip one.
+    constexpr double kRowMargin = 1e-6;
+    const double row_lo = grid_.lower(1), inv_step = 1.0 / grid_.step(1);
+    const int n2 = grid_.rows();
+    auto rowAt = [&](double x) { return (x - row_lo) * inv_step; };
+    auto undecided = [&](double u, double w, bool left_span, double g0, bool right_span, double g1) {
+      if (!clipNear(&u, &w)) return false;
+      double first = floorValue(rowAt(u) - kRowMargin), last = ceilValue(rowAt(w) + kRowMargin) - 1.0;
+      if (left_span) first = std::max(first, ceilValue(rowAt(g0) - kRowMargin));
+      if (right_span) last = std::min(last, floorValue(rowAt(g1) + kRowMargin) - 1.0);
+      first = std::max(first, 0.0);
+      last = std::min(last, static_cast<double>(n2 - 1));
+      return first <= last && !known_.all(col, static_cast<int>(first), static_cast<int>(last));
+    };
     Spans found;
-    const Point2 mid_elbow = g_.l1 * unitAt(0.5 * (a + b));
     double g0 = r2.lower;
+    bool left_span = false;
     int c = 0;
     const int spans_before = out->n;
     for (int i = 0; i <= spans_before; ++i) {
-      const double g1 = i < spans_before ? out->v[i].lo : r2.upper;
-      if (g1 > g0) {
+      const bool right_span = i < spans_before;
+      const double g1 = right_span ? out->v[i].lo : r2.upper;
+      if (g1 > g0 && undecided(g0, g1, left_span, g0, right_span, g1)) {
+        if (!cuts_made) makeCuts();
         double u = g0;
         while (c < m && cuts[c] <= g0) ++c;
         while (true) {
           const double w = (c < m && cuts[c] < g1) ? cuts[c] : g1;
-          if (w > u && !provenFree(mid_elbow, 0.5 * (u + w), a, b) && g_.rigidHits(0.5 * (u + w), a, b))
+          if (w > u && insideNear(u, w) && undecided(u, w, left_span, g0, right_span, g1) && !provenFree(mid_elbow, 0.5 * (u + w), a, b) &&
+              g_.rigidHits(0.5 * (u + w), a, b))
             found.add(u == r2.lower ? u - 1.0 : u, w == r2.upper ? w + 1.0 : w);
           if (w >= g1) break;
           u = w;
           ++c;
         }
       }
-      if (i < spans_before) g0 = std::max(g0, out->v[i].hi);
+      if (right_span) {
+        g0 = std::max(g0, out->v[i].hi);
+        left_span = true;
+      }
     }
     for (int i = 0; i < found.n; ++i) out->add(found.v[i].lo, found.v[i].hi);
   }
@@ -550,20 +777,42 @@ class PolygonRasterizer {
   }
 
   /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
+  /// Plain arrays, so that a set costs nothing to make (an arc per vertex and per edge at most).
   struct EdgeSet {
-    static constexpr int kCapacity = 3 * static_cast<int>(V);
-    Arc arc[kCapacity];
+    static constexpr int kCapacity = 2 * static_cast<int>(V);
+    double centre[kCapacity];
+    double half[kCapacity];
     int n = 0;
     bool all = false;
+    void push(const Arc& a) {
+      SCARA_PLANNER_ASSERT(n < kCapacity);
+      if (n < kCapacity) {
+        centre[n] = a.centre;
+        half[n] = a.half;
+        ++n;
+      }
+    }
   };
 
   void edgeSet(double q1, EdgeSet* out) const {
     out->n = 0;
     out->all = false;
     const Point2 e = g_.l1 * unitAt(q1);
+    Arc cone;
+    if (g_.convex && g_.keep_in) {  // the elbow is clear (the caller checked it)
+      g_.fenceArcs(e, 0.0, [&](const Arc& arc) {
+        if (arc.full()) out->all = true;
+        else out->push(arc);
+      });
+      return;
+    }
+    if (g_.convex && g_.convexCone(e, g_.delta[1], g_.l2, &cone)) {
+      if (!cone.empty()) out->push(cone);
+      return;
+    }
     g_.linkArcs(e, g_.l2, 1, [&](const Arc& arc) {
       if (arc.full()) out->all = true;
-      else if (out->n < EdgeSet::kCapacity) out->arc[out->n++] = arc;
+      else out->push(arc);
     });
   }
 
@@ -579,21 +828,23 @@ class PolygonRasterizer {
   /// Adds the forearm directions s at joint-1 angle q1 as q2 spans, every 2 pi copy that
   /// meets the q2 range (widened a little so that the range's ends are covered).
   void addSpans(const EdgeSet& s, double q1, Spans* out) const {
+    for (int i = 0; i < s.n; ++i) addArcSpans(Arc{s.centre[i], s.half[i]}, q1, out);
+  }
+  void addArcSpans(const Arc& arc, double q1, Spans* out) const {
     const double lo2 = grid_.lower(1), hi2 = grid_.upper(1);
-    for (int i = 0; i < s.n; ++i) {
-      const double x0 = s.arc[i].centre - s.arc[i].half - q1, x1 = s.arc[i].centre + s.arc[i].half - q1;
-      const double k0 = std::floor((lo2 - 1.0 - x1) / kTwoPi);
-      for (double k = k0; x0 + k * kTwoPi < hi2 + 1.0; k += 1.0) {
-        const double u = x0 + k * kTwoPi, w = x1 + k * kTwoPi;
-        if (w > lo2 - 1.0 && u < hi2 + 1.0) out->add(u, w);
-      }
+    const double x0 = arc.centre - arc.half - q1, x1 = arc.centre + arc.half - q1;
+    const double k0 = std::floor((lo2 - 1.0 - x1) / kTwoPi);
+    for (double k = k0; x0 + k * kTwoPi < hi2 + 1.0; k += 1.0) {
+      const double u = x0 + k * kTwoPi, w = x1 + k * kTwoPi;
+      if (w > lo2 - 1.0 && u < hi2 + 1.0) out->add(u, w);
     }
   }
 
-  const PolygonGeometry<V>& g_;
+  PolygonGeometry<V>& g_;  // makes its candidates on first need
   const GridGeometry& grid_;
   CellMode mode_;
   unsigned links_;
+  KnownRows known_;
   EdgeSet cache_[2];
   int cache_index_[2] = {-2, -2};
 };
