@@ -320,17 +320,22 @@ TEST(PolygonColumn, ConvexFenceArcsHoldExactlyTheForearmDirectionsThatCollide) {
 TEST(PolygonColumn, ConvexConeDeclinesFencesAndNonConvexPolygons) {
   sp::Robot robot;
   robot.link_radius = {0.01, 0.01};
+  // The geometry points at the shape's vertices: each shape outlives its uses.
   const sp::Point2 l[6] = {{0.3, 0.3}, {0.5, 0.3}, {0.5, 0.35}, {0.35, 0.35}, {0.35, 0.5}, {0.3, 0.5}};
+  const sp::Shape l_shape = sp::Shape::makePolygon(l, 6);
   sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
-  sp::detail::makePolygonGeometry(robot, sp::Shape::makePolygon(l, 6), 0.0, 0.0, &g, true, false);
+  sp::detail::makePolygonGeometry(robot, l_shape, 0.0, 0.0, &g, true, false);
   EXPECT_FALSE(g.convex);
-  const sp::Point2 fence[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  sp::detail::makePolygonGeometry(robot, sp::Shape::makeKeepIn(fence, 4), 0.0, 0.0, &g, true, false);
-  EXPECT_TRUE(g.convex);  // a convex fence takes fenceArcs, never convexCone
   sp::detail::Arc arc;
+  EXPECT_FALSE(g.convex && g.convexCone(sp::Point2(0.0, 0.0), 0.01, 0.2, &arc));
+  const sp::Point2 fence[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const sp::Shape fence_shape = sp::Shape::makeKeepIn(fence, 4);
+  sp::detail::makePolygonGeometry(robot, fence_shape, 0.0, 0.0, &g, true, false);
+  EXPECT_TRUE(g.convex);  // a convex fence takes fenceArcs, never convexCone
   EXPECT_FALSE(g.convexCone(sp::Point2(2.0, 0.0), 0.01, 0.2, &arc));
   const sp::Point2 tri[3] = {{0.3, 0.0}, {0.4, 0.0}, {0.35, 0.1}};
-  sp::detail::makePolygonGeometry(robot, sp::Shape::makePolygon(tri, 3), 0.0, 0.0, &g, true, false);
+  const sp::Shape triangle = sp::Shape::makePolygon(tri, 3);
+  sp::detail::makePolygonGeometry(robot, triangle, 0.0, 0.0, &g, true, false);
   EXPECT_TRUE(g.convex);
   EXPECT_FALSE(g.convexCone(sp::Point2(0.35, 0.05), 0.01, 0.2, &arc));  // inside
   EXPECT_FALSE(g.convexCone(sp::Point2(0.35, -0.005), 0.01, 0.2, &arc));  // within the inflation
