@@ -634,7 +634,7 @@ class PolygonRasterizer {
         addArcSpans(Arc{cone.centre, cone.half + 0.5 * (b - a) + 1e-9}, 0.5 * (a + b), &near);
         pruned = true;
       }
-    } else if (g_.convex) {
+    } else if (g_.convex && g_.keep_in) {
       const double slack = (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
       bool every = false;
       g_.fenceArcs(mid_elbow, slack, [&](const Arc& arc) {
