@@ -814,7 +814,7 @@ class ObstacleMap {
   void polygonRuns(const ShapeType& shape, int first_col, int last_col, unsigned links, F& f,
                    detail::KnownRows known) const {
     detail::PolygonGeometry<MaxVertices> pg;
-    detail::makePolygonGeometry(robot_, shape, options_.clearance, options_.tolerance, &pg, true, false);
+    detail::makePolygonGeometry(robot_, shape, options_.clearance, options_.tolerance, &pg);
     detail::PolygonRasterizer<MaxVertices> raster(pg, grid_, options_.mode, links, known);
     runsOf<typename detail::PolygonRasterizer<MaxVertices>::Spans>(raster, first_col, last_col, f);
   }
@@ -865,8 +865,8 @@ class ObstacleMap {
   /// hold only cells blocked for certain, which a polygon then need not prove again).
   void rasterizeColumns(const Slot& s, int first_col, int last_col) {
     columns_rasterized_ += static_cast<std::size_t>(last_col - first_col + 1);
-    const detail::KnownRows known{bits_.data(), static_cast<std::size_t>(grid_.rows())};
     const std::size_t n2 = static_cast<std::size_t>(grid_.rows());
+    const detail::KnownRows known{bits_.data(), n2};
     const detail::BorderedBits b{bordered_.data(), static_cast<std::int64_t>(n2) + 2};
     const std::size_t block_cols = detail::blockColumns(static_cast<std::size_t>(grid_.cols()));
     shapeRuns(s.shape, &s.geometry, first_col, last_col, kBothLinks, [&](int col, int first, int last) {

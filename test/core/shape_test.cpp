@@ -246,7 +246,7 @@ TEST(PolygonColumn, ConvexConeHoldsExactlyTheDirectionsInWhichTheSegmentCollides
     if (sp::shapeError(s) != sp::ShapeError::kNone) continue;
     robot.link_radius = {0.0, rng() % 4 == 0 ? 0.0 : 0.04 * u(rng)};
     sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
-    sp::detail::makePolygonGeometry(robot, s, 0.0, 0.0, &g, true, false);
+    sp::detail::makePolygonGeometry(robot, s, 0.0, 0.0, &g);
     ASSERT_TRUE(g.convex);
     const sp::Point2 e(-0.6 + 1.2 * u(rng), -0.6 + 1.2 * u(rng));
     const double inflation = rng() % 2 ? g.delta[1] : 0.1 * u(rng), length = 0.05 + 0.4 * u(rng);
@@ -288,7 +288,7 @@ TEST(PolygonColumn, ConvexFenceArcsHoldExactlyTheForearmDirectionsThatCollide) {
     const sp::Shape fence = sp::Shape::makeKeepIn(v.data(), v.size());
     if (sp::shapeError(fence) != sp::ShapeError::kNone) continue;
     sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
-    sp::detail::makePolygonGeometry(robot, fence, 0.0, 0.0, &g, true, false);
+    sp::detail::makePolygonGeometry(robot, fence, 0.0, 0.0, &g);
     ASSERT_TRUE(g.convex && g.keep_in);
     for (int k = 0; k < 8; ++k) {
       const double q1 = sp::kTwoPi * u(rng);
@@ -324,18 +324,18 @@ TEST(PolygonColumn, ConvexConeDeclinesFencesAndNonConvexPolygons) {
   const sp::Point2 l[6] = {{0.3, 0.3}, {0.5, 0.3}, {0.5, 0.35}, {0.35, 0.35}, {0.35, 0.5}, {0.3, 0.5}};
   const sp::Shape l_shape = sp::Shape::makePolygon(l, 6);
   sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> g;
-  sp::detail::makePolygonGeometry(robot, l_shape, 0.0, 0.0, &g, true, false);
+  sp::detail::makePolygonGeometry(robot, l_shape, 0.0, 0.0, &g);
   EXPECT_FALSE(g.convex);
   sp::detail::Arc arc;
   EXPECT_FALSE(g.convex && g.convexCone(sp::Point2(0.0, 0.0), 0.01, 0.2, &arc));
   const sp::Point2 fence[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const sp::Shape fence_shape = sp::Shape::makeKeepIn(fence, 4);
-  sp::detail::makePolygonGeometry(robot, fence_shape, 0.0, 0.0, &g, true, false);
+  sp::detail::makePolygonGeometry(robot, fence_shape, 0.0, 0.0, &g);
   EXPECT_TRUE(g.convex);  // a convex fence takes fenceArcs, never convexCone
   EXPECT_FALSE(g.convexCone(sp::Point2(2.0, 0.0), 0.01, 0.2, &arc));
   const sp::Point2 tri[3] = {{0.3, 0.0}, {0.4, 0.0}, {0.35, 0.1}};
   const sp::Shape triangle = sp::Shape::makePolygon(tri, 3);
-  sp::detail::makePolygonGeometry(robot, triangle, 0.0, 0.0, &g, true, false);
+  sp::detail::makePolygonGeometry(robot, triangle, 0.0, 0.0, &g);
   EXPECT_TRUE(g.convex);
   EXPECT_FALSE(g.convexCone(sp::Point2(0.35, 0.05), 0.01, 0.2, &arc));  // inside
   EXPECT_FALSE(g.convexCone(sp::Point2(0.35, -0.005), 0.01, 0.2, &arc));  // within the inflation

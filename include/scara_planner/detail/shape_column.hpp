@@ -414,15 +414,11 @@ struct PolygonGeometry {
   }
 };
 
-/// Builds the geometry of polygon s for robot, clearance and rounding tolerance; with
-/// forearm_columns false only the upper arm's set; candidates false all but the stationary
-/// configurations (what motion checks need).
-template <std::size_t V>
-void makeCandidates(PolygonGeometry<V>* g, double max_abs_q2 = kPi);
-
+/// Builds the geometry of polygon s for robot, clearance and rounding tolerance, all but the
+/// stationary configurations (makeCandidates, on a rasteriser's first need).
 template <std::size_t V>
 void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clearance, double tolerance,
-                         PolygonGeometry<V>* g, bool forearm_columns = true, bool candidates = true) {
+                         PolygonGeometry<V>* g) {
   g->v = s.vertices.data();
   g->n = static_cast<int>(s.vertex_count);
   g->keep_in = s.keepIn();
@@ -497,7 +493,6 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
       // which AngleSet::meets treats as a touch (open ends), so they need no joining.
     }
   }
-  if (!forearm_columns) return;
   // Elbow: within the forearm's inflation of the region (events on the elbow's circle).
   {
     Events ev;
@@ -510,7 +505,6 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   }
   g->n_candidates = 0;
   g->candidates_ready = false;
-  if (candidates) makeCandidates(g);
 }
 
 /// The stationary configurations of the forearm's colliding set under a rotation about the
@@ -617,36 +611,13 @@ class PolygonRasterizer {
     if ((links_ & kUpperArm) && g_.upper.meets(a, b)) { *all = true; return; }
     if (!(links_ & kForearm)) return;
     if (g_.elbow.meets(a, b)) { *all = true; return; }
-    // Convex: the q2 that can collide anywhere in the column ("near"), from the column's
-    // middle. An obstacle: the forearm's directions from the middle elbow with the inflation
-    // widened by how far the elbow moves (at most rho from there), widened by the half column
-    // (q2 = direction - q1). A fence: the tip's directions with the lines moved out by how far
-    // the tip moves when the arm turns by the half column. None: the column is free of the
-    // shape; else only gaps meeting the near spans can hold blocked configurations.
     const Point2 mid_elbow = g_.l1 * unitAt(0.5 * (a + b));
     Spans near;
     bool pruned = false;
-    if (g_.convex && !g_.keep_in) {
-      const double rho = g_.l1 * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
-      Arc cone;
-      if (g_.convexCone(mid_elbow, g_.delta[1] + rho, g_.l2, &cone)) {
-        if (cone.empty()) return;
-        addArcSpans(Arc{cone.centre, cone.half + 0.5 * (b - a) + 1e-9}, 0.5 * (a + b), &near);
-        pruned = true;
-      }
-    } else if (g_.convex && g_.keep_in) {
-      const double slack = (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
-      bool every = false;
-      g_.fenceArcs(mid_elbow, slack, [&](const Arc& arc) {
-        if (arc.full()) every = true;
-        else addArcSpans(Arc{arc.centre, arc.half + 1e-9}, 0.5 * (a + b), &near);
-      });
-      if (!every) {
-        if (near.n == 0) return;
-        pruned = true;
-      }
+    if (g_.convex) {
+      if (!columnBound(a, b, mid_elbow, &near, &pruned)) return;  // the column is free of it
+      if (pruned) near.normalize();
     }
-    if (pruned) near.normalize();
     // (u, w) clipped to the hull of its overlap with the near spans; false when they do not
     // meet. And: does one near span hold all of (u, w)? A piece of a gap is blocked or free
     // as a whole, so one that reaches outside the near spans is free.
@@ -761,6 +732,36 @@ class PolygonRasterizer {
   }
 
  private:
+  /// A convex shape: the q2 that can collide anywhere in column [a, b], as spans ("near"),
+  /// from the column's middle (elbow mid_elbow). An obstacle: the forearm's directions from the
+  /// middle elbow with the inflation widened by how far the elbow moves (at most rho from
+  /// there), the arc widened by the half column (q2 = direction - q1). A fence: the tip's
+  /// directions with the lines moved out by how far the tip moves when the arm turns by the
+  /// half column. False: no q2 at all (the column is free of the shape). *bounded false: no
+  /// bound (the middle elbow too near the obstacle, or every direction for the fence).
+  bool columnBound(double a, double b, const Point2& mid_elbow, Spans* near, bool* bounded) const {
+    *bounded = false;
+    const double qm = 0.5 * (a + b);
+    if (!g_.keep_in) {
+      const double rho = g_.l1 * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+      Arc cone;
+      if (!g_.convexCone(mid_elbow, g_.delta[1] + rho, g_.l2, &cone)) return true;
+      if (cone.empty()) return false;
+      addArcSpans(Arc{cone.centre, cone.half + 0.5 * (b - a) + 1e-9}, qm, near);
+      *bounded = true;
+      return true;
+    }
+    const double slack = (g_.l1 + g_.l2) * 0.5 * (b - a) * (1.0 + 1e-9) + 1e-12;
+    bool every = false;
+    g_.fenceArcs(mid_elbow, slack, [&](const Arc& arc) {
+      if (arc.full()) every = true;
+      else addArcSpans(Arc{arc.centre, arc.half + 1e-9}, qm, near);
+    });
+    if (every) return true;
+    *bounded = true;
+    return near->n != 0;
+  }
+
   /// Is the forearm held at q2 provably clear of the region for every q1 in [a, b]? A turn of
   /// the whole arm by h about the base moves no forearm point by more than (L1 + L2) h, so a
   /// margin above that at the column's middle settles it (one distance instead of the exact
@@ -784,7 +785,11 @@ class PolygonRasterizer {
     double half[kCapacity];
     int n = 0;
     bool all = false;
-    void push(const Arc& a) {
+    void add(const Arc& a) {
+      if (a.full()) {
+        all = true;
+        return;
+      }
       SCARA_PLANNER_ASSERT(n < kCapacity);
       if (n < kCapacity) {
         centre[n] = a.centre;
@@ -800,20 +805,14 @@ class PolygonRasterizer {
     const Point2 e = g_.l1 * unitAt(q1);
     Arc cone;
     if (g_.convex && g_.keep_in) {  // the elbow is clear (the caller checked it)
-      g_.fenceArcs(e, 0.0, [&](const Arc& arc) {
-        if (arc.full()) out->all = true;
-        else out->push(arc);
-      });
+      g_.fenceArcs(e, 0.0, [&](const Arc& arc) { out->add(arc); });
       return;
     }
     if (g_.convex && g_.convexCone(e, g_.delta[1], g_.l2, &cone)) {
-      if (!cone.empty()) out->push(cone);
+      if (!cone.empty()) out->add(cone);
       return;
     }
-    g_.linkArcs(e, g_.l2, 1, [&](const Arc& arc) {
-      if (arc.full()) out->all = true;
-      else out->push(arc);
-    });
+    g_.linkArcs(e, g_.l2, 1, [&](const Arc& arc) { out->add(arc); });
   }
 
   const EdgeSet& edge(int i) {
@@ -852,7 +851,7 @@ class PolygonRasterizer {
 template <std::size_t V>
 bool linkArcsMeet(const Robot& robot, const BasicShape<V>& s, double clearance, double q1_lo, double q1_hi) {
   PolygonGeometry<V> g;
-  makePolygonGeometry(robot, s, clearance, 0.0, &g, true, false);
+  makePolygonGeometry(robot, s, clearance, 0.0, &g);
   if (q1_hi - q1_lo >= kTwoPi) return g.upper.all || g.upper.n > 0 || g.elbow.all || g.elbow.n > 0;
   return g.upper.meets(q1_lo, q1_hi) || g.elbow.meets(q1_lo, q1_hi);
 }
