@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -366,6 +367,90 @@ TEST(PolygonColumn, TipInversePutsTheTipAtThePointWithBothElbows) {
   }
   double q1[2], q2[2];
   EXPECT_EQ(sp::detail::tipInverse(0.35, 0.25, sp::Point2(0.7, 0.0), q1, q2), 0);  // out of reach
+}
+
+/// The rows of a column that a polygon rasteriser blocks: each closed row meeting an open span.
+std::vector<bool> rowsOf(sp::detail::PolygonRasterizer<sp::kMaxPolygonVertices>* raster, const sp::GridGeometry& grid, int col) {
+  bool all = false;
+  sp::detail::PolygonRasterizer<sp::kMaxPolygonVertices>::Spans spans;
+  raster->spans(col, &all, &spans);
+  std::vector<bool> rows(static_cast<std::size_t>(grid.rows()), all);
+  for (int r = 0; r < grid.rows() && !all; ++r) {
+    const double lo = grid.edge(1, r), hi = grid.edge(1, r + 1);
+    for (int i = 0; i < spans.n; ++i) rows[static_cast<std::size_t>(r)] = rows[static_cast<std::size_t>(r)] || (spans.v[i].lo < hi && spans.v[i].hi > lo);
+  }
+  return rows;
+}
+
+// The closed form of a convex shape's column (sweepSpans: the end sets and the orbits of the
+// sweep points) against the general path on the same geometry (gaps cut at the stationary
+// configurations, each piece decided by the exact rigid test). Columns of 4 to 40 deg make
+// the parts between the end sets wide (a forearm tangent to an orbit, a tip passing a fence
+// line mid-column); rows of 0.25 deg resolve them.
+TEST(PolygonColumn, SweptColumnsOfConvexShapesEqualTheDecidedGaps) {
+  std::mt19937 rng(testSeed(53));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int swept = 0, swept_fences = 0, blocked_rows = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    sp::Robot robot;
+    robot.link_length = {0.25 + 0.25 * u(rng), 0.0};
+    robot.link_length[1] = robot.link_length[0] * (0.4 + 0.6 * u(rng));
+    if (trial % 10 == 0) robot.link_length[1] = robot.link_length[0];
+    robot.link_radius = {0.0, rng() % 4 == 0 ? 0.0 : 0.03 * u(rng)};
+    const double reach = robot.link_length[0] + robot.link_length[1];
+    const bool fence = trial % 3 == 0;
+    std::vector<sp::Point2> v;
+    if (fence) {
+      // Edge lines at distances from about the closed form's least (sqrt(l1^2 - l2^2)) to
+      // beyond the reach, normals in ascending order with gaps below pi (a convex polygon).
+      const double l1 = robot.link_length[0], l2 = robot.link_length[1];
+      const double least = std::sqrt(l1 * l1 - l2 * l2);
+      const int n_edges = 3 + static_cast<int>(rng() % 6);
+      std::vector<double> normal, dist;
+      for (int i = 0; i < n_edges; ++i) {
+        normal.push_back(sp::kTwoPi * (i + 0.8 * u(rng)) / n_edges);
+        dist.push_back(least + 0.05 + (reach + 0.1 - least) * u(rng));
+      }
+      for (int i = 0; i < n_edges; ++i) {  // vertex i: lines i and i + 1 meet
+        const int j = (i + 1) % n_edges;
+        const double a = normal[static_cast<std::size_t>(i)], b = normal[static_cast<std::size_t>(j)];
+        const double det = std::sin(b - a);  // (cos a, sin a) . x = c_i, likewise for b
+        const double ci = dist[static_cast<std::size_t>(i)], cj = dist[static_cast<std::size_t>(j)];
+        v.emplace_back((ci * std::sin(b) - cj * std::sin(a)) / det, (cj * std::cos(a) - ci * std::cos(b)) / det);
+      }
+    } else {
+      const double r = reach * (0.3 + 0.8 * u(rng)), a = sp::kTwoPi * u(rng);
+      v = randomConvex(rng, r * sp::Point2(std::cos(a), std::sin(a)));
+    }
+    if (rng() % 2) std::reverse(v.begin(), v.end());
+    const sp::Shape shape = fence ? sp::Shape::makeKeepIn(v.data(), v.size()) : sp::Shape::makePolygon(v.data(), v.size());
+    if (sp::shapeError(shape) != sp::ShapeError::kNone) continue;
+    sp::GridSpec spec = sp::GridSpec::fromRobot(robot, 0.0);
+    const double steps[4] = {4.0, 10.0, 24.0, 40.0};  // each divides the 240 deg range
+    spec.step = {sp::degToRad(steps[trial % 4]), sp::degToRad(0.25)};
+    sp::GridGeometry grid;
+    ASSERT_EQ(sp::GridGeometry::make(spec, &grid), sp::Status::kOk);
+    const double clearance = rng() % 2 ? 0.0 : 0.01 * u(rng);
+    sp::detail::PolygonGeometry<sp::kMaxPolygonVertices> closed, general;
+    sp::detail::makePolygonGeometry(robot, shape, clearance, 1e-9, &closed);
+    sp::detail::makePolygonGeometry(robot, shape, clearance, 1e-9, &general);
+    ASSERT_TRUE(closed.convex);
+    general.sweep = false;
+    swept += closed.sweep;
+    swept_fences += closed.sweep && fence;
+    sp::detail::PolygonRasterizer<sp::kMaxPolygonVertices> a(closed, grid, sp::CellMode::kConservative, sp::kBothLinks);
+    sp::detail::PolygonRasterizer<sp::kMaxPolygonVertices> b(general, grid, sp::CellMode::kConservative, sp::kBothLinks);
+    for (int col = 0; col < grid.cols(); ++col) {
+      const std::vector<bool> x = rowsOf(&a, grid, col), y = rowsOf(&b, grid, col);
+      for (std::size_t r = 0; r < x.size(); ++r) {
+        ASSERT_EQ(x[r], y[r]) << "trial " << trial << (fence ? " fence" : " obstacle") << " column " << col << " row " << r;
+        blocked_rows += x[r];
+      }
+    }
+  }
+  EXPECT_GT(swept, 200);
+  EXPECT_GT(swept_fences, 40);
+  EXPECT_GT(blocked_rows, 1000000);
 }
 
 TEST(PolygonColumn, AllBitsSetReadsEveryWordOfTheRange) {

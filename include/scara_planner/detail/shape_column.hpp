@@ -255,6 +255,29 @@ struct PolygonGeometry {
   Point2 centre = Point2::Zero();  ///< a circle holding every vertex (not for a fence)
   double reach = 0.0;              ///< its radius
 
+  /// A point of the inflated convex obstacle's closure where the distance to the base can be
+  /// extreme along its boundary (see sweep): its polar coordinates and, in the arm frame of
+  /// q1 = 0 (elbow at (l1, 0)), where the forearm reaches its circle.
+  struct SweepPoint {
+    double x, y;  ///< the point
+    double rho, theta;
+    double beta;          ///< the circle's points within l2 of the elbow: arm-frame angles in [-beta, beta]
+    double reach_x, reach_y;  ///< the point at +beta (at -beta: y negated)
+    double tau;           ///< tangent >= 0: the elbow's tangents touch the circle at +-tau
+    double tangent_x, tangent_y;  ///< the tangent point at +tau (at -tau: y negated)
+  };
+  static constexpr int kMaxSweep = 3 * kMaxSides;
+  /// The closed form of a column's blocked set applies (a convex shape, l1 >= l2, and for a
+  /// fence every edge's line far enough from the base; see PolygonRasterizer::sweepSpans).
+  bool sweep = false;
+  SweepPoint sweep_point[kMaxSweep];  ///< a convex obstacle's
+  int n_sweep = 0;
+  /// A convex fence, per edge: the forearm's tip passes the edge's line (moved in by the
+  /// forearm's inflation) for |q2| < fence_q2[i] (< 0: never), where the tip's arm-frame
+  /// direction is within +-fence_psi[i] of the elbow's.
+  double fence_q2[kMaxSides];
+  double fence_psi[kMaxSides];
+
   /// Exact test of the forearm with the elbow at e, direction phi.
   bool forearmHits(const Point2& e, double phi) const {
     const Point2 t = e + l2 * unitAt(phi);
@@ -414,6 +437,89 @@ struct PolygonGeometry {
   }
 };
 
+/// The sweep data of a convex shape (PolygonGeometry::sweep and what it needs).
+/// An obstacle: the points of its inflated region's boundary where the distance to the base
+/// can be extreme: the feet of the base's perpendiculars on the offset edges, and on each
+/// vertex disc the points on the base-vertex line that belong to the boundary (the vertex
+/// itself for a zero inflation). A fence: per edge, where the tip can pass its line.
+template <std::size_t V>
+void makeSweep(PolygonGeometry<V>* g) {
+  g->sweep = false;
+  g->n_sweep = 0;
+  const double l1 = g->l1, l2 = g->l2, d1 = g->delta[1];
+  if (!g->convex || !(l1 >= l2) || !(l2 > 0.0) || g->base_hits) return;
+  if (g->keep_in) {
+    // The tip at radius r(q2) = |(l1, 0) + l2 u(q2)| passes line i (distance c from the base)
+    // when r > c, i.e. |q2| < acos(kappa). Below q* = acos(-l2 / l1) the tip's direction
+    // psi(q2) grows with q2, which the closed form needs: every edge within reach must have
+    // acos(kappa) < q*, i.e. c^2 > l1^2 - l2^2.
+    for (int i = 0; i < g->n; ++i) {
+      const double c = g->line_gap[i];
+      const double kappa = (c * c - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+      if (!(c > 0.0) || !(c * c > (l1 * l1 - l2 * l2) * (1.0 + 1e-9) + 1e-12)) return;
+      if (kappa >= 1.0) {
+        g->fence_q2[i] = -1.0;
+        g->fence_psi[i] = 0.0;
+        continue;
+      }
+      const double sn = std::sqrt((1.0 - kappa) * (1.0 + kappa));
+      g->fence_q2[i] = arcTan2(sn, kappa);
+      g->fence_psi[i] = arcTan2(l2 * sn, l1 + l2 * kappa);
+    }
+    g->sweep = true;
+    return;
+  }
+  const double orient = polygon::doubleArea(g->v, static_cast<std::size_t>(g->n)) > 0.0 ? 1.0 : -1.0;
+  auto add = [&](const Point2& x) {
+    const double rho = x.norm();
+    if (!(rho > 0.0) || g->n_sweep >= PolygonGeometry<V>::kMaxSweep) return;
+    const double cb = (l1 * l1 + rho * rho - l2 * l2) / (2.0 * l1 * rho);
+    if (cb >= 1.0) return;  // the forearm cannot reach this circle (or only touches it)
+    typename PolygonGeometry<V>::SweepPoint& p = g->sweep_point[g->n_sweep++];
+    p.x = x.x();
+    p.y = x.y();
+    p.rho = rho;
+    p.theta = arcTan2(x.y(), x.x());
+    const double sb = std::sqrt(std::max(0.0, (1.0 - cb) * (1.0 + cb)));
+    p.beta = arcTan2(sb, cb);
+    p.reach_x = rho * cb;
+    p.reach_y = rho * sb;
+    p.tau = -1.0;
+    if (l1 > rho) {
+      const double ct = rho / l1, st = std::sqrt((1.0 - ct) * (1.0 + ct));
+      p.tau = arcTan2(st, ct);
+      p.tangent_x = rho * ct;
+      p.tangent_y = rho * st;
+    }
+  };
+  // With the normals turning with the orientation, u lies in vertex i's normal cone (between
+  // the normals of edges i - 1 and i) when it turns no further than either; the small margin
+  // can only add points, which is harmless (any point of the closed region may be added).
+  auto inCone = [&](int i, const Point2& u) {
+    const Point2& n0 = g->normal[(i + g->n - 1) % g->n];
+    const Point2& n1 = g->normal[i];
+    return orient * polygon::cross(n0, u) >= -1e-9 && orient * polygon::cross(u, n1) >= -1e-9;
+  };
+  for (int i = 0; i < g->n_side[1]; ++i) {
+    const Point2 a = g->side[1][i].a, ab = g->side[1][i].b - a;
+    const double t = -a.dot(ab) / ab.squaredNorm();
+    if (t >= -1e-9 && t <= 1.0 + 1e-9) add(a + std::min(1.0, std::max(0.0, t)) * ab);
+  }
+  for (int i = 0; i < g->n; ++i) {
+    const Point2 w = g->v[i];
+    const double r = w.norm();
+    if (!(r > 0.0)) return;  // a vertex on the base: the base hits (excluded above)
+    if (!(d1 > 0.0)) {
+      add(w);
+      continue;
+    }
+    const Point2 u = w / r;
+    if (inCone(i, u)) add(w + d1 * u);
+    if (inCone(i, -u)) add(w - d1 * u);
+  }
+  g->sweep = true;
+}
+
 /// Builds the geometry of polygon s for robot, clearance and rounding tolerance, all but the
 /// stationary configurations (makeCandidates, on a rasteriser's first need).
 template <std::size_t V>
@@ -505,6 +611,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   }
   g->n_candidates = 0;
   g->candidates_ready = false;
+  makeSweep(g);
 }
 
 /// The stationary configurations of the forearm's colliding set under a rotation about the
@@ -611,6 +718,7 @@ class PolygonRasterizer {
     if ((links_ & kUpperArm) && g_.upper.meets(a, b)) { *all = true; return; }
     if (!(links_ & kForearm)) return;
     if (g_.elbow.meets(a, b)) { *all = true; return; }
+    if (sweepSpans(col, a, b, all, out)) return;
     const Point2 mid_elbow = g_.l1 * unitAt(0.5 * (a + b));
     Spans near;
     bool pruned = false;
@@ -732,6 +840,127 @@ class PolygonRasterizer {
   }
 
  private:
+  /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
+  /// Plain arrays, so that a set costs nothing to make (an arc per vertex and per edge at most).
+  struct EdgeSet {
+    static constexpr int kCapacity = 2 * static_cast<int>(V);
+    double centre[kCapacity];
+    double half[kCapacity];
+    int n = 0;
+    bool all = false;
+    double cos_q1 = 1.0, sin_q1 = 0.0;  ///< of the set's q1
+    void add(const Arc& a) {
+      if (a.full()) {
+        all = true;
+        return;
+      }
+      SCARA_PLANNER_ASSERT(n < kCapacity);
+      if (n < kCapacity) {
+        centre[n] = a.centre;
+        half[n] = a.half;
+        ++n;
+      }
+    }
+  };
+
+  /// A convex shape whose elbow is clear over the column [a, b]: the blocked set in closed
+  /// form, false where that does not apply (then the gaps are decided). In the arm frame
+  /// (q1 = 0), turning the arm through [a, b] is turning the region through [-b, -a], and the
+  /// forearm collides somewhere in the column exactly when it meets the swept region. The
+  /// elbow lies outside it, so a forearm that meets it crosses its boundary: the region at
+  /// either end (the fixed-q1 sets at a and b) or the orbit of a point where the boundary is
+  /// tangent to a circle about the base (a sweep point), and crossing such an orbit inside
+  /// the column is a collision. So the set is the union of the two end sets and, per sweep
+  /// point, of the directions from the elbow to the part of its orbit within the forearm's
+  /// reach. For the fence, the tip decides (the axis is inside the convex shrunk fence when
+  /// both its ends are), and its orbit passes a line inside the column exactly when the
+  /// line's normal lies within it and the tip's radius exceeds the line's distance.
+  bool sweepSpans(int col, double a, double b, bool* all, Spans* out) {
+    if (!g_.sweep || !(b - a <= 0.25 * kPi)) return false;
+    const EdgeSet& left = edge(col);
+    const EdgeSet& right = edge(col + 1);
+    const double qm = 0.5 * (a + b), h = 0.5 * (b - a);
+    double centre[PolygonGeometry<V>::kMaxSweep], half[PolygonGeometry<V>::kMaxSweep];  // plain: Arc's
+    int m = 0;                                                                      // initialisers cost
+    auto keep = [&](const Arc& arc) {
+      centre[m] = arc.centre;
+      half[m] = arc.half;
+      ++m;
+    };
+    if (g_.keep_in) {
+      for (int i = 0; i < g_.n; ++i) {
+        const double reach = g_.fence_q2[i], psi = g_.fence_psi[i];
+        if (!(reach > 0.0)) continue;
+        const double c = wrapPi(g_.normal_angle[i] - qm), lo = c - h, hi = c + h;
+        if (hi <= -psi || lo >= psi) continue;
+        const double u = lo > -psi ? fenceInverse(lo) : -reach;
+        const double w = hi < psi ? fenceInverse(hi) : reach;
+        if (w > u) keep(Arc{0.5 * (u + w), 0.5 * (w - u)});
+      }
+    } else {
+      for (int i = 0; i < g_.n_sweep; ++i) {
+        Arc arc;
+        if (!orbitArc(g_.sweep_point[i], wrapPi(g_.sweep_point[i].theta - qm), h, left, right, &arc)) return false;
+        if (!arc.empty()) keep(arc);
+      }
+    }
+    if (left.all || right.all) { *all = true; return true; }
+    addSpans(left, a, out);
+    addSpans(right, b, out);
+    for (int i = 0; i < m; ++i) addArcSpans(Arc{centre[i], half[i]}, 0.0, out);
+    out->normalize();
+    return true;
+  }
+
+  /// The q2 whose tip (q1 = 0) points in direction t, on the branch where the direction grows
+  /// with q2 (|t| below asin(l2 / l1)): the tip at the far root s of |s u(t) - (l1, 0)| = l2.
+  double fenceInverse(double t) const {
+    double sn, cs;
+    sinCos(t, &sn, &cs);
+    const double l1 = g_.l1, l2 = g_.l2;
+    const double r = l1 * cs + std::sqrt(std::max(0.0, l2 * l2 - l1 * l1 * sn * sn));
+    return arcTan2(r * sn, r * cs - l1);
+  }
+
+  /// The directions from the elbow (l1, 0) to the points of p's orbit over the column, at
+  /// arm-frame angles in (c - h, c + h), within the forearm's reach (|angle| <= beta): one
+  /// open arc, from the extreme ones among the ends of that part and the tangent points on it.
+  /// The orbit's ends are p turned back by the column's ends (at_b at c - h, at_a at c + h:
+  /// their edge sets hold the cosines). False when the elbow lies inside the circle on the
+  /// orbit's side of its chord (the directions then need not fit in a half-plane; the general
+  /// path decides the column).
+  bool orbitArc(const typename PolygonGeometry<V>::SweepPoint& p, double c, double h, const EdgeSet& at_a,
+                const EdgeSet& at_b, Arc* out) const {
+    *out = Arc::none();
+    const double f0 = std::max(c - h, -p.beta), f1 = std::min(c + h, p.beta);
+    if (!(f1 > f0)) return true;
+    const Point2 e(g_.l1, 0.0);
+    auto turnedBack = [&](const EdgeSet& s) {
+      return Point2(p.x * s.cos_q1 + p.y * s.sin_q1, p.y * s.cos_q1 - p.x * s.sin_q1);
+    };
+    const Point2 p0 = f0 == -p.beta ? Point2(p.reach_x, -p.reach_y) : turnedBack(at_b);
+    const Point2 p1 = f1 == p.beta ? Point2(p.reach_x, p.reach_y) : turnedBack(at_a);
+    if (p.tau < 0.0) {  // the elbow inside (or on) the circle: it must be on the base's side of the chord
+      const Point2 d = p1 - p0;
+      const double side_elbow = polygon::cross(d, e - p0), side_base = polygon::cross(d, -p0);
+      if (!(side_elbow * side_base > 0.0)) return false;
+    }
+    Point2 lo = p0 - e, hi = lo;
+    auto take = [&](const Point2& w) {
+      if (polygon::cross(lo, w) < 0.0) lo = w;
+      if (polygon::cross(hi, w) > 0.0) hi = w;
+    };
+    take(p1 - e);
+    if (p.tau >= 0.0) {
+      if (p.tau > f0 && p.tau < f1) take(Point2(p.tangent_x, p.tangent_y) - e);
+      if (-p.tau > f0 && -p.tau < f1) take(Point2(p.tangent_x, -p.tangent_y) - e);
+    }
+    const double a0 = arcTan2(lo.y(), lo.x());
+    const double w = wrapPi(arcTan2(hi.y(), hi.x()) - a0);
+    if (w > 0.0) *out = Arc{a0 + 0.5 * w, 0.5 * w};
+    return true;
+  }
+
   /// A convex shape: the q2 that can collide anywhere in column [a, b], as spans ("near"),
   /// from the column's middle (elbow mid_elbow). An obstacle: the forearm's directions from the
   /// middle elbow with the inflation widened by how far the elbow moves (at most rho from
@@ -777,32 +1006,11 @@ class PolygonRasterizer {
     return polygon::segmentClearBy(g_.v, static_cast<std::size_t>(g_.n), g_.keep_in, e, t, need);
   }
 
-  /// The forearm's colliding directions at one q1: arcs (centre +- half) or every direction.
-  /// Plain arrays, so that a set costs nothing to make (an arc per vertex and per edge at most).
-  struct EdgeSet {
-    static constexpr int kCapacity = 2 * static_cast<int>(V);
-    double centre[kCapacity];
-    double half[kCapacity];
-    int n = 0;
-    bool all = false;
-    void add(const Arc& a) {
-      if (a.full()) {
-        all = true;
-        return;
-      }
-      SCARA_PLANNER_ASSERT(n < kCapacity);
-      if (n < kCapacity) {
-        centre[n] = a.centre;
-        half[n] = a.half;
-        ++n;
-      }
-    }
-  };
-
   void edgeSet(double q1, EdgeSet* out) const {
     out->n = 0;
     out->all = false;
-    const Point2 e = g_.l1 * unitAt(q1);
+    sinCos(q1, &out->sin_q1, &out->cos_q1);
+    const Point2 e = g_.l1 * Point2(out->cos_q1, out->sin_q1);
     Arc cone;
     if (g_.convex && g_.keep_in) {  // the elbow is clear (the caller checked it)
       g_.fenceArcs(e, 0.0, [&](const Arc& arc) { out->add(arc); });
