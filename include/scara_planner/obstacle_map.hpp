@@ -143,8 +143,7 @@ class ObstacleMap {
     if (!configured_) return Status::kNotConfigured;
     const Status s = validate(shape);
     if (s != Status::kOk) return s;
-    ShapeType c;
-    if (!c.assign(shape)) return Status::kCapacityExceeded;
+    if (shape.vertex_count > MaxVertices) return Status::kCapacityExceeded;  // ShapeType::assign's test
     if (active_count_ >= kMaxObstacles) return Status::kCapacityExceeded;
     std::size_t slot;
     if (!free_slots_.empty()) {
@@ -152,9 +151,9 @@ class ObstacleMap {
       free_slots_.popBack();
     } else {
       slot = slots_.size();
-      if (!slots_.pushBack(Slot{})) return Status::kCapacityExceeded;
+      if (!slots_.resize(slot + 1)) return Status::kCapacityExceeded;  // a new slot, made in place
     }
-    place(slot, c);
+    place(slot, shape);
     if (id) *id = static_cast<ObstacleId>(slot);
     return Status::kOk;
   }
@@ -444,7 +443,20 @@ class ObstacleMap {
   }
 
   /// Exact: does configuration q collide with any obstacle (using the options' clearance)?
-  bool configurationFree(const JointVector& q) const { return minimumMargin(q) >= 0.0; }
+  bool configurationFree(const JointVector& q) const {
+    if (active_count_ == 0) return true;
+    const ArmPose pose = forwardKinematics(robot_, q);
+    const double c = options_.clearance;
+    bool free = true;
+    // A subtree whose enclosing circle the arm clears holds only shapes it clears.
+    forEachNear([&](const CircleObstacle& bound) { return configurationMargin(robot_, pose, bound, c) < 0.0; },
+                [&](const Slot& s) {
+                  if (s.n_ranges > 0 && !scara_planner::configurationFree(robot_, pose, s.shape, c)) free = false;
+                  return free;
+                },
+                /*far=*/false);  // as minimumMargin
+    return free;
+  }
 
   /// Smallest margin over the obstacles that can block the links (metres, +inf without any),
   /// with the options' clearance; those out of reach or under the links do not count. Many obstacles are searched through the bounding-circle hierarchy: only those
@@ -670,11 +682,19 @@ class ObstacleMap {
     empty_ = true;
   }
 
-  void place(std::size_t slot, const ShapeType& c) {
+  /// The shape fits (vertex_count <= MaxVertices). Only its vertices are copied; a polygon's
+  /// enclosing circle needs no breakpoints.
+  template <std::size_t V>
+  void place(std::size_t slot, const BasicShape<V>& shape) {
     Slot& sl = slots_[slot];
-    sl.shape = c;
+    const bool fits = sl.shape.assign(shape);
+    SCARA_PLANNER_ASSERT(fits);
+    (void)fits;
+    const ShapeType& c = sl.shape;
     sl.covered = false;
-    sl.geometry = detail::makeCircleGeometry(robot_, boundingCircle(c), options_.clearance, options_.tolerance);
+    sl.n_ranges = 0;
+    detail::makeCircleGeometry(robot_, boundingCircle(c), options_.clearance, options_.tolerance, &sl.geometry,
+                               c.kind == ShapeKind::kCircle);
     sl.active = true;
     tree_valid_ = false;
     computeFootprint(&sl);

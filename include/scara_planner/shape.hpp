@@ -181,6 +181,27 @@ double configurationMargin(const Robot& robot, const ArmPose& pose, const BasicS
                   linkMargin(s, pose, 1, robot.link_radius[1] + clearance));
 }
 
+/// Is the configuration free of the shape (configurationMargin >= 0)? The same answer for
+/// less: a link whose axis stays clear of a polygon by more than its inflation (segmentClearBy,
+/// which skips the edges whose bounding boxes are far) needs no exact distance.
+template <std::size_t V>
+bool configurationFree(const Robot& robot, const ArmPose& pose, const BasicShape<V>& s, double clearance) {
+  if constexpr (V > 0) {
+    if (s.kind != ShapeKind::kCircle) {
+      for (int link = 0; link < 2; ++link) {
+        const double inflation = robot.link_radius[link] + clearance;
+        const Point2 a = link == 0 ? Point2::Zero() : pose.elbow;
+        const Point2 b = link == 0 ? pose.elbow : pose.tip;
+        if (!polygon::segmentClearBy(s.vertices.data(), s.vertex_count, s.keepIn(), a, b, inflation) &&
+            linkMargin(s, pose, link, inflation) < 0.0)
+          return false;
+      }
+      return true;
+    }
+  }
+  return configurationMargin(robot, pose, s, clearance) >= 0.0;
+}
+
 namespace detail {
 
 /// Does the straight motion's q1 range [q1_lo, q1_hi] meet the q1 where the upper arm collides

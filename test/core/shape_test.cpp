@@ -200,6 +200,36 @@ TEST(ShapeMap, ObstaclesNoTallerThanTheLinksUndersideBlockNothing) {
   EXPECT_EQ(sp::shapeError(bad), sp::ShapeError::kBadHeight);
 }
 
+TEST(ShapeMap, ConfigurationFreeIsANonNegativeMinimumMargin) {
+  std::mt19937 rng(testSeed(59));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int blocked = 0, free = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    sp::Robot robot;
+    robot.link_radius = {0.02 * u(rng), 0.02 * u(rng)};
+    sp::CSpaceOptions opt;
+    opt.clearance = trial % 2 ? 0.0 : 0.01 * u(rng);
+    sp::ObstacleMap<> map;
+    ASSERT_EQ(map.configure(robot, gridOf(robot, 6.0), opt), sp::Status::kOk);
+    std::vector<sp::Shape> shapes;
+    for (int i = 0; i < 1 + trial % 5; ++i) shapes.push_back(randomShape(rng));
+    if (trial % 3 == 0) {
+      const double w = 0.4 + 0.4 * u(rng);
+      const sp::Point2 fence[4] = {{-w, -w}, {w, -w}, {w, w}, {-w, w}};
+      shapes.push_back(sp::Shape::makeKeepIn(fence, 4));
+    }
+    ASSERT_EQ(map.assign(shapes.data(), shapes.size()), sp::Status::kOk);
+    for (int k = 0; k < 200; ++k) {
+      const sp::JointVector q(sp::degToRad(-120.0 + 240.0 * u(rng)), sp::degToRad(-120.0 + 240.0 * u(rng)));
+      const bool expected = map.minimumMargin(q) >= 0.0;
+      ASSERT_EQ(map.configurationFree(q), expected) << "trial " << trial << " q " << q.transpose();
+      (expected ? free : blocked) += 1;
+    }
+  }
+  EXPECT_GT(blocked, 500);
+  EXPECT_GT(free, 500);
+}
+
 TEST(ShapeMap, BoxCornersAreTheRotatedRectangle) {
   const sp::Shape b = sp::Shape::makeBox(1.0, 2.0, 0.4, 0.2, 0.5 * sp::kPi);
   ASSERT_EQ(b.vertex_count, 4u);

@@ -142,9 +142,15 @@ inline void addCritical(CircleGeometry* g, double q2, double q1, const JointRang
 
 /// inflation: extra metres added to every collision distance (the numerical tolerance that
 /// keeps the blocked set conservative against rounding).
-inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacle& c, double clearance,
-                                         double inflation) {
-  CircleGeometry g;
+/// critical false: the arcs only (d to footprint), without the breakpoints that only the
+/// circle rasteriser reads (a polygon's enclosing circle needs just its footprint).
+inline void makeCircleGeometry(const Robot& robot, const CircleObstacle& c, double clearance, double inflation,
+                               CircleGeometry* out, bool critical = true) {
+  CircleGeometry& g = *out;
+  g.n_critical = 0;
+  g.n_tangency_q1 = 0;
+  g.critical_min = std::numeric_limits<double>::infinity();
+  g.critical_max = -std::numeric_limits<double>::infinity();
   const double l1 = robot.link_length[0];
   const double l2 = robot.link_length[1];
   g.d = std::hypot(c.x, c.y);
@@ -160,6 +166,7 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
   for (const Arc* a : {&g.elbow_inside, &g.forearm_reach})
     if (!a->empty() && a->half > g.footprint.half) g.footprint = *a;
   g.footprint.centre = g.phi;
+  if (!critical) return;
 
   const JointRange& r2 = robot.limits[1];
   const double d = g.d;
@@ -199,6 +206,11 @@ inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacl
       }
     }
   }
+}
+inline CircleGeometry makeCircleGeometry(const Robot& robot, const CircleObstacle& c, double clearance,
+                                         double inflation) {
+  CircleGeometry g;
+  makeCircleGeometry(robot, c, clearance, inflation, &g);
   return g;
 }
 
