@@ -234,7 +234,7 @@ long cellIdOf(const wg::Cell& c, double q1, double q2) {
 /// that edge bounds; the planner may take any of them.
 bool cellHolds(const wg::Cell& c, long id, double q1, double q2) {
   const long cols = std::lround((c.hi1 - c.lo1) / c.step1);
-  const long col = (id - 1) % cols, row = (id - 1) / cols;
+  const double col = static_cast<double>((id - 1) % cols), row = static_cast<double>((id - 1) / cols);
   const double eps = 1e-9;
   return q1 >= c.lo1 + col * c.step1 - eps && q1 <= c.lo1 + (col + 1) * c.step1 + eps &&
          q2 >= c.lo2 + row * c.step2 - eps && q2 <= c.lo2 + (row + 1) * c.step2 + eps;
