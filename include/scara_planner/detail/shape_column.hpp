@@ -20,10 +20,13 @@
 // this time in the rotation angle).
 //
 // Convex shapes: a convex obstacle's fixed-q1 set is one arc (convexCone), a convex fence's
-// one arc per edge (fenceArcs); the same forms at the column's middle, widened by how far the
-// arm moves over the half column, bound every q2 that can collide in the column, so that gap
-// pieces reaching outside the bound are free untested. Pieces whose rows are all blocked
-// already (by the edge spans, or by shapes rasterised before) are not tested either.
+// one arc per edge (fenceArcs), and a column's whole set is closed-form (sweepSpans): the sets
+// at its ends and, per sweep point (where the boundary is tangent to a circle about the base),
+// the directions in which the forearm meets that point's orbit over the column. Where that
+// does not apply, the same forms at the column's middle, widened by how far the arm moves over
+// the half column, bound every q2 that can collide in the column, so that gap pieces reaching
+// outside the bound are free untested. Pieces whose rows are all blocked already (by the edge
+// spans, or by shapes rasterised before) are not tested either.
 #pragma once
 
 #include <algorithm>
@@ -898,9 +901,17 @@ class PolygonRasterizer {
         if (w > u) keep(Arc{0.5 * (u + w), 0.5 * (w - u)});
       }
     } else {
+      // Both end sets one arc each, overlapping, together under pi (in q2): their union holds
+      // every direction between a point of one and a point of the other.
+      bool ends_join = false;
+      if (left.n == 1 && right.n == 1 && !left.all && !right.all) {
+        const double off = std::fabs(wrapPi((left.centre[0] - a) - (right.centre[0] - b)));
+        ends_join = off < left.half[0] + right.half[0] && off + left.half[0] + right.half[0] < kPi;
+      }
       for (int i = 0; i < g_.n_sweep; ++i) {
         Arc arc;
-        if (!orbitArc(g_.sweep_point[i], wrapPi(g_.sweep_point[i].theta - qm), h, left, right, &arc)) return false;
+        if (!orbitArc(g_.sweep_point[i], wrapPi(g_.sweep_point[i].theta - qm), h, left, right, ends_join, &arc))
+          return false;
         if (!arc.empty()) keep(arc);
       }
     }
@@ -908,8 +919,7 @@ class PolygonRasterizer {
     addSpans(left, a, out);
     addSpans(right, b, out);
     for (int i = 0; i < m; ++i) addArcSpans(Arc{centre[i], half[i]}, 0.0, out);
-    out->normalize();
-    return true;
+    return true;  // unsorted: runsOf sorts them
   }
 
   /// The q2 whose tip (q1 = 0) points in direction t, on the branch where the direction grows
@@ -929,11 +939,17 @@ class PolygonRasterizer {
   /// their edge sets hold the cosines). False when the elbow lies inside the circle on the
   /// orbit's side of its chord (the directions then need not fit in a half-plane; the general
   /// path decides the column).
+  /// ends_join: the end sets' union holds every direction between them. Then a part reaching
+  /// the orbit's ends with no tangent point between adds nothing: its extreme directions are
+  /// those of the orbit's ends, p turned to a column end and within reach, each in (the closure
+  /// of) that end's set.
   bool orbitArc(const typename PolygonGeometry<V>::SweepPoint& p, double c, double h, const EdgeSet& at_a,
-                const EdgeSet& at_b, Arc* out) const {
+                const EdgeSet& at_b, bool ends_join, Arc* out) const {
     *out = Arc::none();
     const double f0 = std::max(c - h, -p.beta), f1 = std::min(c + h, p.beta);
     if (!(f1 > f0)) return true;
+    const bool tangent_inside = p.tau >= 0.0 && ((p.tau > f0 && p.tau < f1) || (-p.tau > f0 && -p.tau < f1));
+    if (ends_join && f0 == c - h && f1 == c + h && !tangent_inside) return true;
     const Point2 e(g_.l1, 0.0);
     auto turnedBack = [&](const EdgeSet& s) {
       return Point2(p.x * s.cos_q1 + p.y * s.sin_q1, p.y * s.cos_q1 - p.x * s.sin_q1);
