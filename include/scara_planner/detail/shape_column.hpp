@@ -280,6 +280,9 @@ struct PolygonGeometry {
   /// direction is within +-fence_psi[i] of the elbow's.
   double fence_q2[kMaxSides];
   double fence_psi[kMaxSides];
+  /// The tip passes edge i's line only for q1 within fence_window[i] of its normal's direction
+  /// (fence_psi[i] plus the angle at which the line leaves the reach circle of radius l1 + l2).
+  double fence_window[kMaxSides];
 
   /// Exact test of the forearm with the elbow at e, direction phi.
   bool forearmHits(const Point2& e, double phi) const {
@@ -463,11 +466,14 @@ void makeSweep(PolygonGeometry<V>* g) {
       if (kappa >= 1.0) {
         g->fence_q2[i] = -1.0;
         g->fence_psi[i] = 0.0;
+        g->fence_window[i] = 0.0;
         continue;
       }
       const double sn = std::sqrt((1.0 - kappa) * (1.0 + kappa));
       g->fence_q2[i] = arcTan2(sn, kappa);
       g->fence_psi[i] = arcTan2(l2 * sn, l1 + l2 * kappa);
+      const double reach = l1 + l2;
+      g->fence_window[i] = g->fence_psi[i] + arcTan2(std::sqrt(std::max(0.0, (reach - c) * (reach + c))), c);
     }
     g->sweep = true;
     return;
@@ -880,9 +886,15 @@ class PolygonRasterizer {
   /// line's normal lies within it and the tip's radius exceeds the line's distance.
   bool sweepSpans(int col, double a, double b, bool* all, Spans* out) {
     if (!g_.sweep || !(b - a <= 0.25 * kPi)) return false;
+    const double qm = 0.5 * (a + b), h = 0.5 * (b - a);
+    if (g_.keep_in) {  // no line within the tip's reach anywhere in the column: nothing collides
+      bool near = false;
+      for (int i = 0; i < g_.n && !near; ++i)
+        near = g_.fence_q2[i] > 0.0 && std::fabs(wrapPi(g_.normal_angle[i] - qm)) < h + g_.fence_window[i] + 1e-9;
+      if (!near) return true;
+    }
     const EdgeSet& left = edge(col);
     const EdgeSet& right = edge(col + 1);
-    const double qm = 0.5 * (a + b), h = 0.5 * (b - a);
     double centre[PolygonGeometry<V>::kMaxSweep], half[PolygonGeometry<V>::kMaxSweep];  // plain: Arc's
     int m = 0;                                                                      // initialisers cost
     auto keep = [&](const Arc& arc) {
