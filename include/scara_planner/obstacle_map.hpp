@@ -207,13 +207,12 @@ class ObstacleMap {
     if (id >= slots_.size() || !slots_[id].active) return Status::kInvalidArgument;
     const Status s = validate(shape);
     if (s != Status::kOk) return s;
-    ShapeType c;
-    if (!c.assign(shape)) return Status::kCapacityExceeded;
+    if (shape.vertex_count > MaxVertices) return Status::kCapacityExceeded;  // as add()
     const Status r = remove(id);
     if (r != Status::kOk) return r;
     SCARA_PLANNER_ASSERT(!free_slots_.empty() && free_slots_.back() == id);
     free_slots_.popBack();
-    place(id, c);
+    place(id, shape);
     return Status::kOk;
   }
 

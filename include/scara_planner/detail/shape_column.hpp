@@ -448,8 +448,9 @@ struct PolygonGeometry {
 /// can be extreme: the feet of the base's perpendiculars on the offset edges, and on each
 /// vertex disc the points on the base-vertex line that belong to the boundary (the vertex
 /// itself for a zero inflation). A fence: per edge, where the tip can pass its line.
+/// orient: +1 for a counter-clockwise polygon, -1 for a clockwise one.
 template <std::size_t V>
-void makeSweep(PolygonGeometry<V>* g) {
+void makeSweep(PolygonGeometry<V>* g, double orient) {
   g->sweep = false;
   g->n_sweep = 0;
   const double l1 = g->l1, l2 = g->l2, d1 = g->delta[1];
@@ -478,7 +479,6 @@ void makeSweep(PolygonGeometry<V>* g) {
     g->sweep = true;
     return;
   }
-  const double orient = polygon::doubleArea(g->v, static_cast<std::size_t>(g->n)) > 0.0 ? 1.0 : -1.0;
   auto add = [&](const Point2& x) {
     const double rho = x.norm();
     if (!(rho > 0.0) || g->n_sweep >= PolygonGeometry<V>::kMaxSweep) return;
@@ -620,7 +620,7 @@ void makePolygonGeometry(const Robot& robot, const BasicShape<V>& s, double clea
   }
   g->n_candidates = 0;
   g->candidates_ready = false;
-  makeSweep(g);
+  makeSweep(g, orient);
 }
 
 /// The stationary configurations of the forearm's colliding set under a rotation about the
@@ -960,8 +960,9 @@ class PolygonRasterizer {
     *out = Arc::none();
     const double f0 = std::max(c - h, -p.beta), f1 = std::min(c + h, p.beta);
     if (!(f1 > f0)) return true;
-    const bool tangent_inside = p.tau >= 0.0 && ((p.tau > f0 && p.tau < f1) || (-p.tau > f0 && -p.tau < f1));
-    if (ends_join && f0 == c - h && f1 == c + h && !tangent_inside) return true;
+    const bool tangent_hi = p.tau >= 0.0 && p.tau > f0 && p.tau < f1;
+    const bool tangent_lo = p.tau >= 0.0 && -p.tau > f0 && -p.tau < f1;
+    if (ends_join && f0 == c - h && f1 == c + h && !tangent_hi && !tangent_lo) return true;
     const Point2 e(g_.l1, 0.0);
     auto turnedBack = [&](const EdgeSet& s) {
       return Point2(p.x * s.cos_q1 + p.y * s.sin_q1, p.y * s.cos_q1 - p.x * s.sin_q1);
@@ -979,10 +980,8 @@ class PolygonRasterizer {
       if (polygon::cross(hi, w) > 0.0) hi = w;
     };
     take(p1 - e);
-    if (p.tau >= 0.0) {
-      if (p.tau > f0 && p.tau < f1) take(Point2(p.tangent_x, p.tangent_y) - e);
-      if (-p.tau > f0 && -p.tau < f1) take(Point2(p.tangent_x, -p.tangent_y) - e);
-    }
+    if (tangent_hi) take(Point2(p.tangent_x, p.tangent_y) - e);
+    if (tangent_lo) take(Point2(p.tangent_x, -p.tangent_y) - e);
     const double a0 = arcTan2(lo.y(), lo.x());
     const double w = wrapPi(arcTan2(hi.y(), hi.x()) - a0);
     if (w > 0.0) *out = Arc{a0 + 0.5 * w, 0.5 * w};
